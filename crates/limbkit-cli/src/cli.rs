@@ -1,0 +1,212 @@
+//! Argument definitions (clap derive) and the pieces every subcommand shares: output format,
+//! output directory, study file, progress bar, error type.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use limbkit::progress::Progress;
+use limbkit::report::OutputSet;
+use limbkit::report::output;
+use limbkit::study::StudySource;
+
+/// limbkit: design, simulate and optimise powered prosthetic legs.
+#[derive(Debug, Parser)]
+#[command(name = "limbkit", version, about = "limbkit: design, simulate and optimise powered prosthetic legs", long_about = None)]
+#[command(
+    after_help = "Not yet built (planned, see ARCHITECTURE.md): optimize, chain, gait, fourbar, cycloid, knee, leg.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
+)]
+pub(crate) struct Cli {
+    /// Hide progress bars.
+    #[arg(long, short, global = true)]
+    pub quiet: bool,
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub(crate) enum Command {
+    /// Run every built-in paper study and compare with the papers' printed numbers.
+    Reproduce(ReproduceArgs),
+    /// Battery runtime, gait cycles and steps per charge from average power (seed 001 Table 7).
+    Battery(StudyCommandArgs),
+}
+
+/// Arguments of `limbkit reproduce`.
+#[derive(Debug, Args)]
+pub(crate) struct ReproduceArgs {
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// Arguments of a study command: an optional study file and the output options.
+#[derive(Debug, Args)]
+pub(crate) struct StudyCommandArgs {
+    /// Study file (TOML). Without it, the built-in paper case runs.
+    pub study: Option<PathBuf>,
+    /// Print the built-in study file (a starting point for your own) and exit.
+    #[arg(long)]
+    pub print_default: bool,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// How results are printed on stdout.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub(crate) enum Format {
+    /// Human-readable tables.
+    Table,
+    /// One JSON document and nothing else.
+    Json,
+}
+
+/// Output options shared by every command that produces results.
+#[derive(Debug, Args)]
+pub(crate) struct OutputArgs {
+    /// Output format on stdout.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+    /// Write summary.json, CSV series, plots (SVG, PNG) and report.html into DIR.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Replace DIR if it exists and is not empty.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// A failure, with the exit code it maps to.
+#[derive(Debug)]
+pub(crate) enum CliError {
+    /// The user can fix it: exit 2.
+    Input(String),
+    /// A bug or an environment failure: exit 1.
+    Internal(String),
+}
+
+impl CliError {
+    pub(crate) fn exit_code(&self) -> u8 {
+        match self {
+            CliError::Input(_) => 2,
+            CliError::Internal(_) => 1,
+        }
+    }
+}
+
+impl std::fmt::Display for CliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CliError::Input(m) | CliError::Internal(m) => f.write_str(m),
+        }
+    }
+}
+
+impl From<limbkit::Error> for CliError {
+    fn from(e: limbkit::Error) -> Self {
+        if e.is_input_error() {
+            CliError::Input(e.to_string())
+        } else {
+            CliError::Internal(e.to_string())
+        }
+    }
+}
+
+impl From<output::OutputError> for CliError {
+    fn from(e: output::OutputError) -> Self {
+        limbkit::Error::from(e).into()
+    }
+}
+
+/// Reads the study file given on the command line, or the built-in default.
+pub(crate) fn study_source(
+    path: Option<&Path>,
+    study: &str,
+    default: &str,
+) -> Result<StudySource, CliError> {
+    match path {
+        None => Ok(StudySource::builtin(study, default)),
+        Some(p) => std::fs::read_to_string(p)
+            .map(|text| StudySource::new(p.display().to_string(), text))
+            .map_err(|e| CliError::Input(format!("cannot read study file {}: {e}", p.display()))),
+    }
+}
+
+impl OutputArgs {
+    /// Refuses an unusable `--out` before any work is done.
+    pub(crate) fn precheck(&self) -> Result<(), CliError> {
+        if let Some(dir) = &self.out {
+            output::check_dir(dir, self.force)?;
+        }
+        Ok(())
+    }
+
+    /// Writes `set` into `--out DIR` (if given) and says so on stderr in table mode.
+    pub(crate) fn write(&self, set: &OutputSet) -> Result<(), CliError> {
+        if let Some(dir) = &self.out {
+            output::write_dir(dir, set, self.force)?;
+            if self.format == Format::Table {
+                eprintln!("wrote {} files to {}", set.len(), dir.display());
+            }
+        }
+        Ok(())
+    }
+
+    /// Prints `value` as one JSON document on stdout.
+    pub(crate) fn print_json<T: serde::Serialize>(&self, value: &T) -> Result<(), CliError> {
+        let s =
+            serde_json::to_string_pretty(value).map_err(|e| CliError::Internal(e.to_string()))?;
+        println!("{s}");
+        Ok(())
+    }
+}
+
+/// Prints a library table on stdout, wrapped to the terminal.
+pub(crate) fn print_table(t: &limbkit::report::Table) {
+    let mut ct = comfy_table::Table::new();
+    ct.load_preset(comfy_table::presets::UTF8_FULL_CONDENSED)
+        .set_content_arrangement(comfy_table::ContentArrangement::Dynamic)
+        .set_header(&t.header);
+    if !std::io::stdout().is_terminal() {
+        ct.set_width(160);
+    }
+    for r in &t.rows {
+        ct.add_row(r);
+    }
+    println!("{ct}");
+}
+
+/// A progress bar on stderr, hidden when stderr is not a terminal or with `--quiet`.
+pub(crate) struct Bar {
+    bar: indicatif::ProgressBar,
+}
+
+impl Bar {
+    pub(crate) fn new(quiet: bool) -> Self {
+        let bar = if quiet || !std::io::stderr().is_terminal() {
+            indicatif::ProgressBar::hidden()
+        } else {
+            let b = indicatif::ProgressBar::new(0);
+            b.set_style(
+                indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} ({elapsed})")
+                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar())
+                    .progress_chars("=> "),
+            );
+            b
+        };
+        Self { bar }
+    }
+}
+
+impl Progress for Bar {
+    fn start(&self, label: &str, total: u64) {
+        self.bar.reset();
+        self.bar.set_length(total);
+        self.bar.set_message(label.to_string());
+    }
+    fn inc(&self, n: u64) {
+        self.bar.inc(n);
+    }
+    fn finish(&self) {
+        self.bar.finish_and_clear();
+    }
+}

@@ -1,0 +1,14 @@
+//! One module per subcommand; each parses nothing itself and calls the library.
+
+mod battery;
+mod reproduce;
+
+use crate::cli::{Cli, CliError, Command};
+
+/// Dispatches to the subcommand.
+pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Reproduce(a) => reproduce::run(&a, cli.quiet),
+        Command::Battery(a) => battery::run(&a),
+    }
+}

@@ -1,0 +1,76 @@
+//! The library's top-level error type.
+//!
+//! Each module returns its own typed error with structured fields; they all convert into
+//! [`Error`], which the CLI prints with context. [`Error::is_input_error`] separates what the
+//! user can fix (bad file, bad unit, invalid parameter: exit code 2) from internal failures
+//! (exit code 1). Outcomes such as "the optimizer stopped at its generation limit" are not errors;
+//! they are status enums in the modules that produce them.
+
+use crate::report::output::OutputError;
+use crate::study::file::StudyFileError;
+use crate::units::UnitError;
+
+/// A value that is well-formed but not allowed (negative length, efficiency above 1, …).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("invalid {field} = {value}: {reason}")]
+pub struct InvalidInput {
+    /// Dotted path of the field or the flag (`battery.capacity`, `--r1`).
+    pub field: String,
+    /// The value as the user gave it, or its SI value with unit.
+    pub value: String,
+    /// What is wrong and what would be accepted.
+    pub reason: String,
+}
+
+impl InvalidInput {
+    /// Builds an [`InvalidInput`].
+    pub fn new(field: impl Into<String>, value: impl ToString, reason: impl Into<String>) -> Self {
+        Self {
+            field: field.into(),
+            value: value.to_string(),
+            reason: reason.into(),
+        }
+    }
+}
+
+/// Every error limbkit's library can return.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A quantity could not be read (bad number, unknown unit, wrong dimension).
+    #[error("{field}: {source}")]
+    Unit {
+        /// The field or flag the quantity was given for.
+        field: String,
+        /// What was wrong with it.
+        #[source]
+        source: UnitError,
+    },
+    /// A study file could not be parsed (TOML syntax, unknown key, missing field, bad unit).
+    #[error(transparent)]
+    StudyFile(#[from] StudyFileError),
+    /// A parameter is well-formed but invalid.
+    #[error(transparent)]
+    Invalid(#[from] InvalidInput),
+    /// An output directory could not be written.
+    #[error(transparent)]
+    Output(#[from] OutputError),
+    /// Something that should not happen did: a bug in limbkit, not in the input.
+    #[error("internal error: {0}")]
+    Internal(String),
+}
+
+impl Error {
+    /// `true` when the user can fix the error by changing the input (CLI exit code 2);
+    /// `false` for internal failures (exit code 1).
+    pub fn is_input_error(&self) -> bool {
+        match self {
+            Error::Unit { .. } | Error::StudyFile(_) | Error::Invalid(_) => true,
+            Error::Output(e) => e.is_input_error(),
+            Error::Internal(_) => false,
+        }
+    }
+}
+
+/// `Result` with limbkit's [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;

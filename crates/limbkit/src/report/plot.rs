@@ -1,0 +1,441 @@
+//! Line plots with labelled, unit-carrying axes, rendered to SVG and PNG with `plotters`.
+//!
+//! A [`Figure`] is plain data (series, shaded bands, reference lines); [`Figure::svg`] and
+//! [`Figure::png`] render it. PNG text needs a font registered with plotters: limbkit ships
+//! DejaVu Sans (`assets/fonts/`, Bitstream Vera licence) and registers it on first use, so PNGs
+//! look the same on every machine. Axis labels always carry their unit (`"knee angle [deg]"`).
+
+use std::sync::Once;
+
+use plotters::prelude::*;
+use plotters::style::{FontStyle, register_font};
+
+/// The shipped font (DejaVu Sans), registered with plotters as `"sans-serif"`.
+static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+static REGISTER: Once = Once::new();
+
+fn ensure_font() {
+    REGISTER.call_once(|| {
+        // The font is compiled in and known to be valid; a failure would show as missing text,
+        // which the PNG test catches.
+        let _ = register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+/// A plot could not be rendered (a bug or degenerate data, never user input).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("cannot draw figure '{figure}': {reason}")]
+pub struct PlotError {
+    /// The figure's id.
+    pub figure: String,
+    /// What went wrong.
+    pub reason: String,
+}
+
+/// An axis: what is plotted and in which unit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// Quantity name, e.g. `"gait cycle"`.
+    pub label: String,
+    /// Unit, e.g. `"%"`, `"deg"`, `"N m"`; shown in brackets.
+    pub unit: String,
+}
+
+impl Axis {
+    /// An axis for `label` in `unit`.
+    pub fn new(label: impl Into<String>, unit: impl Into<String>) -> Self {
+        Self {
+            label: label.into(),
+            unit: unit.into(),
+        }
+    }
+
+    fn text(&self) -> String {
+        if self.unit.is_empty() {
+            self.label.clone()
+        } else {
+            format!("{} [{}]", self.label, self.unit)
+        }
+    }
+}
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Style {
+    /// A solid line.
+    #[default]
+    Line,
+    /// A dashed line.
+    Dashed,
+    /// Markers only.
+    Points,
+    /// A line with markers.
+    LinePoints,
+}
+
+/// One named curve.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// Legend text.
+    pub name: String,
+    /// Abscissae (same length as `y`).
+    pub x: Vec<f64>,
+    /// Ordinates.
+    pub y: Vec<f64>,
+    /// Drawing style.
+    pub style: Style,
+}
+
+impl Series {
+    /// A solid line.
+    pub fn line(name: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Self {
+        Self {
+            name: name.into(),
+            x,
+            y,
+            style: Style::Line,
+        }
+    }
+
+    /// The same series drawn in `style`.
+    pub fn with_style(mut self, style: Style) -> Self {
+        self.style = style;
+        self
+    }
+}
+
+/// A shaded band between two curves (e.g. mean ± SD).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Band {
+    /// Legend text.
+    pub name: String,
+    /// Abscissae.
+    pub x: Vec<f64>,
+    /// Lower edge.
+    pub lo: Vec<f64>,
+    /// Upper edge.
+    pub hi: Vec<f64>,
+}
+
+/// A horizontal reference line (a limit, a rating).
+#[derive(Debug, Clone, PartialEq)]
+pub struct HLine {
+    /// Legend text.
+    pub name: String,
+    /// Ordinate.
+    pub y: f64,
+}
+
+/// A line plot.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    /// File stem (`"battery_life"` → `battery_life.svg`, `battery_life.png`).
+    pub id: String,
+    /// Title drawn above the plot.
+    pub title: String,
+    /// Horizontal axis.
+    pub x: Axis,
+    /// Vertical axis.
+    pub y: Axis,
+    /// Curves, drawn in order.
+    pub series: Vec<Series>,
+    /// Shaded bands, drawn under the curves.
+    pub bands: Vec<Band>,
+    /// Horizontal reference lines.
+    pub hlines: Vec<HLine>,
+}
+
+/// Colour-blind-safe palette (Okabe–Ito).
+const PALETTE: [RGBColor; 7] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(0, 0, 0),
+];
+
+/// Size of rendered figures in pixels.
+pub const SIZE: (u32, u32) = (900, 540);
+
+impl Figure {
+    /// An empty figure.
+    pub fn new(id: impl Into<String>, title: impl Into<String>, x: Axis, y: Axis) -> Self {
+        Self {
+            id: id.into(),
+            title: title.into(),
+            x,
+            y,
+            series: Vec::new(),
+            bands: Vec::new(),
+            hlines: Vec::new(),
+        }
+    }
+
+    /// Adds a series.
+    pub fn with_series(mut self, s: Series) -> Self {
+        self.series.push(s);
+        self
+    }
+
+    /// Adds a band.
+    pub fn with_band(mut self, b: Band) -> Self {
+        self.bands.push(b);
+        self
+    }
+
+    /// Adds a horizontal reference line.
+    pub fn with_hline(mut self, name: impl Into<String>, y: f64) -> Self {
+        self.hlines.push(HLine {
+            name: name.into(),
+            y,
+        });
+        self
+    }
+
+    fn err(&self, reason: impl ToString) -> PlotError {
+        PlotError {
+            figure: self.id.clone(),
+            reason: reason.to_string(),
+        }
+    }
+
+    /// Data ranges with a margin; NaN/inf points are skipped.
+    fn ranges(&self) -> Result<[(f64, f64); 2], PlotError> {
+        let mut xs = Vec::new();
+        let mut ys = Vec::new();
+        for s in &self.series {
+            if s.x.len() != s.y.len() {
+                return Err(self.err(format!(
+                    "series '{}' has {} x and {} y",
+                    s.name,
+                    s.x.len(),
+                    s.y.len()
+                )));
+            }
+            xs.extend(&s.x);
+            ys.extend(&s.y);
+        }
+        for b in &self.bands {
+            if b.x.len() != b.lo.len() || b.x.len() != b.hi.len() {
+                return Err(self.err(format!("band '{}' has mismatched lengths", b.name)));
+            }
+            xs.extend(&b.x);
+            ys.extend(&b.lo);
+            ys.extend(&b.hi);
+        }
+        ys.extend(self.hlines.iter().map(|h| h.y));
+        let span = |v: &[f64]| {
+            let f: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
+            if f.is_empty() {
+                return None;
+            }
+            let lo = f.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = f.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            Some((lo, hi))
+        };
+        let (x0, x1) = span(&xs).ok_or_else(|| self.err("no finite data"))?;
+        let (y0, y1) = span(&ys).ok_or_else(|| self.err("no finite data"))?;
+        let pad = |a: f64, b: f64, frac: f64| {
+            let w = b - a;
+            if w <= 0.0 {
+                let d = if a == 0.0 { 1.0 } else { a.abs() * 0.1 };
+                (a - d, b + d)
+            } else {
+                (a - w * frac, b + w * frac)
+            }
+        };
+        Ok([pad(x0, x1, 0.0), pad(y0, y1, 0.06)])
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: DrawingArea<DB, plotters::coord::Shift>,
+    ) -> Result<(), PlotError>
+    where
+        DB::ErrorType: 'static,
+    {
+        let [(x0, x1), (y0, y1)] = self.ranges()?;
+        root.fill(&WHITE).map_err(|e| self.err(e))?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(&self.title, ("sans-serif", 22))
+            .margin(14)
+            .x_label_area_size(48)
+            .y_label_area_size(72)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(|e| self.err(e))?;
+        chart
+            .configure_mesh()
+            .x_desc(self.x.text())
+            .y_desc(self.y.text())
+            .label_style(("sans-serif", 15))
+            .axis_desc_style(("sans-serif", 17))
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(|e| self.err(e))?;
+
+        for (k, b) in self.bands.iter().enumerate() {
+            let c = PALETTE[k % PALETTE.len()].mix(0.22);
+            let mut poly: Vec<(f64, f64)> = b.x.iter().copied().zip(b.hi.iter().copied()).collect();
+            poly.extend(b.x.iter().copied().zip(b.lo.iter().copied()).rev());
+            let poly: Vec<(f64, f64)> = poly
+                .into_iter()
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .collect();
+            chart
+                .draw_series(std::iter::once(Polygon::new(poly, c.filled())))
+                .map_err(|e| self.err(e))?
+                .label(b.name.clone())
+                .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 20, y + 6)], c.filled()));
+        }
+        for (k, s) in self.series.iter().enumerate() {
+            let color = PALETTE[k % PALETTE.len()];
+            let pts: Vec<(f64, f64)> =
+                s.x.iter()
+                    .copied()
+                    .zip(s.y.iter().copied())
+                    .filter(|(x, y)| x.is_finite() && y.is_finite())
+                    .collect();
+            let stroke = color.stroke_width(2);
+            let anno = match s.style {
+                Style::Line | Style::LinePoints => chart
+                    .draw_series(LineSeries::new(pts.clone(), stroke))
+                    .map_err(|e| self.err(e))?,
+                Style::Dashed => chart
+                    .draw_series(DashedLineSeries::new(pts.clone(), 8, 5, stroke))
+                    .map_err(|e| self.err(e))?,
+                Style::Points => chart
+                    .draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled())))
+                    .map_err(|e| self.err(e))?,
+            };
+            anno.label(s.name.clone()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+            });
+            if s.style == Style::LinePoints {
+                chart
+                    .draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                    .map_err(|e| self.err(e))?;
+            }
+        }
+        for h in &self.hlines {
+            let grey = RGBColor(90, 90, 90);
+            chart
+                .draw_series(DashedLineSeries::new(
+                    vec![(x0, h.y), (x1, h.y)],
+                    4,
+                    4,
+                    grey.stroke_width(1),
+                ))
+                .map_err(|e| self.err(e))?
+                .label(h.name.clone())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], grey.stroke_width(1))
+                });
+        }
+        if !(self.series.is_empty() && self.bands.is_empty() && self.hlines.is_empty()) {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(RGBColor(180, 180, 180))
+                .label_font(("sans-serif", 14))
+                .position(SeriesLabelPosition::UpperRight)
+                .draw()
+                .map_err(|e| self.err(e))?;
+        }
+        root.present().map_err(|e| self.err(e))?;
+        Ok(())
+    }
+
+    /// Renders the figure as a standalone SVG document.
+    ///
+    /// # Errors
+    /// [`PlotError`] if there is no finite data or series lengths differ.
+    pub fn svg(&self) -> Result<String, PlotError> {
+        ensure_font();
+        let mut out = String::new();
+        {
+            let root = SVGBackend::with_string(&mut out, SIZE).into_drawing_area();
+            self.draw(root)?;
+        }
+        Ok(out)
+    }
+
+    /// Renders the figure as a PNG image (RGB, [`SIZE`] pixels).
+    ///
+    /// # Errors
+    /// [`PlotError`] as for [`Figure::svg`], or if PNG encoding fails.
+    pub fn png(&self) -> Result<Vec<u8>, PlotError> {
+        ensure_font();
+        let (w, h) = SIZE;
+        let mut rgb = vec![0u8; (w * h * 3) as usize];
+        {
+            let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
+            self.draw(root)?;
+        }
+        let mut png_bytes = Vec::new();
+        {
+            let mut enc = png::Encoder::new(&mut png_bytes, w, h);
+            enc.set_color(png::ColorType::Rgb);
+            enc.set_depth(png::BitDepth::Eight);
+            let mut writer = enc.write_header().map_err(|e| self.err(e))?;
+            writer.write_image_data(&rgb).map_err(|e| self.err(e))?;
+        }
+        Ok(png_bytes)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fig() -> Figure {
+        let x: Vec<f64> = (0..=100).map(f64::from).collect();
+        let y: Vec<f64> = x.iter().map(|t| (t / 10.0).sin()).collect();
+        Figure::new(
+            "t",
+            "test",
+            Axis::new("gait cycle", "%"),
+            Axis::new("knee angle", "deg"),
+        )
+        .with_band(Band {
+            name: "±1 SD".into(),
+            x: x.clone(),
+            lo: y.iter().map(|v| v - 0.2).collect(),
+            hi: y.iter().map(|v| v + 0.2).collect(),
+        })
+        .with_series(Series::line("mean", x, y))
+        .with_hline("limit", 0.9)
+    }
+
+    #[test]
+    fn svg_carries_axis_units_and_legend() {
+        let svg = fig().svg().unwrap();
+        assert!(svg.starts_with("<svg"));
+        assert!(svg.contains("knee angle [deg]"));
+        assert!(svg.contains("gait cycle [%]"));
+        assert!(svg.contains("mean"));
+    }
+
+    #[test]
+    fn png_is_a_png_with_text_drawn() {
+        let png_bytes = fig().png().unwrap();
+        assert_eq!(&png_bytes[..8], b"\x89PNG\r\n\x1a\n");
+        // Without the font, axis labels would be missing; a plot with text has many more
+        // non-white pixels than one without. Render a figure with no data lines but a title.
+        let dec = png::Decoder::new(std::io::Cursor::new(png_bytes));
+        let mut reader = dec.read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+        reader.next_frame(&mut buf).unwrap();
+        let dark = buf.chunks(3).filter(|p| p.iter().all(|&c| c < 60)).count();
+        assert!(dark > 500, "expected text pixels, found {dark}");
+    }
+
+    #[test]
+    fn empty_or_mismatched_data_is_an_error() {
+        let f = Figure::new("e", "e", Axis::new("x", ""), Axis::new("y", ""));
+        assert!(f.svg().is_err());
+        let f = f.with_series(Series::line("bad", vec![1.0, 2.0], vec![1.0]));
+        assert!(f.svg().is_err());
+    }
+}

@@ -1,0 +1,36 @@
+//! The papers' pipelines as studies: a study file in, numbers, plots and a report out.
+//!
+//! Every study has an embedded default study file (the paper's case, compiled in with
+//! `include_str!`), so it runs with no input; a user's own TOML file replaces it. Units in study
+//! files are explicit (see [`crate::units`]), unknown keys are rejected (see [`file`]).
+//!
+//! * [`battery`]: battery runtime and steps per charge (seed 001 Section 8, Table 7).
+//! * [`reproduce`]: runs every built-in paper study and compares with the printed values.
+
+pub mod battery;
+pub mod file;
+pub mod reproduce;
+
+/// The text of a study file and where it came from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct StudySource {
+    /// A path, or `<built-in NAME study>` for an embedded default.
+    pub name: String,
+    /// The TOML text.
+    pub text: String,
+}
+
+impl StudySource {
+    /// A study file read from `name` with contents `text`.
+    pub fn new(name: impl Into<String>, text: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            text: text.into(),
+        }
+    }
+
+    /// The embedded default of study `study` (`"battery"`, …).
+    pub fn builtin(study: &str, text: &str) -> Self {
+        Self::new(format!("<built-in {study} study>"), text)
+    }
+}
