@@ -6,6 +6,7 @@
 //! (exit code 1). Outcomes such as "the optimizer stopped at its generation limit" are not errors;
 //! they are status enums in the modules that produce them.
 
+use crate::gait::GaitError;
 use crate::report::output::OutputError;
 use crate::study::file::StudyFileError;
 use crate::units::UnitError;
@@ -52,6 +53,9 @@ pub enum Error {
     /// A parameter is well-formed but invalid.
     #[error(transparent)]
     Invalid(#[from] InvalidInput),
+    /// A gait recording or option is unusable (all variants are input errors).
+    #[error(transparent)]
+    Gait(#[from] GaitError),
     /// An output directory could not be written.
     #[error(transparent)]
     Output(#[from] OutputError),
@@ -65,7 +69,7 @@ impl Error {
     /// `false` for internal failures (exit code 1).
     pub fn is_input_error(&self) -> bool {
         match self {
-            Error::Unit { .. } | Error::StudyFile(_) | Error::Invalid(_) => true,
+            Error::Unit { .. } | Error::StudyFile(_) | Error::Invalid(_) | Error::Gait(_) => true,
             Error::Output(e) => e.is_input_error(),
             Error::Internal(_) => false,
         }

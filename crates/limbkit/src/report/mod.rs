@@ -13,4 +13,4 @@ pub mod plot;
 
 pub use html::{Block, Report, Section, Table, fmt_num};
 pub use output::{OutputError, OutputSet};
-pub use plot::{Axis, Band, Figure, PlotError, Series, Style};
+pub use plot::{Axis, Band, Colors, Figure, PlotError, Rgb, Series, Stack, Style};

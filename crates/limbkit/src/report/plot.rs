@@ -143,6 +143,35 @@ pub struct Figure {
     pub bands: Vec<Band>,
     /// Horizontal reference lines.
     pub hlines: Vec<HLine>,
+    /// Colours chosen for particular series and bands (default: the palette in order).
+    pub colors: Colors,
+}
+
+/// An RGB colour.
+pub type Rgb = (u8, u8, u8);
+
+/// Colour overrides of a [`Figure`]: entry `k` (if present and `Some`) is the colour of series
+/// (band) `k`; bands are drawn in their colour at 22 % opacity.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Colors {
+    /// Per-series colours.
+    pub series: Vec<Option<Rgb>>,
+    /// Per-band colours.
+    pub bands: Vec<Option<Rgb>>,
+}
+
+fn pick(over: &[Option<Rgb>], k: usize) -> RGBColor {
+    match over.get(k).copied().flatten() {
+        Some((r, g, b)) => RGBColor(r, g, b),
+        None => PALETTE[k % PALETTE.len()],
+    }
+}
+
+fn set_color(v: &mut Vec<Option<Rgb>>, k: usize, c: Rgb) {
+    if v.len() <= k {
+        v.resize(k + 1, None);
+    }
+    v[k] = Some(c);
 }
 
 /// Colour-blind-safe palette (Okabe–Ito).
@@ -170,7 +199,22 @@ impl Figure {
             series: Vec::new(),
             bands: Vec::new(),
             hlines: Vec::new(),
+            colors: Colors::default(),
         }
+    }
+
+    /// Adds a series drawn in colour `c`.
+    pub fn with_series_in(mut self, s: Series, c: Rgb) -> Self {
+        set_color(&mut self.colors.series, self.series.len(), c);
+        self.series.push(s);
+        self
+    }
+
+    /// Adds a band drawn in colour `c` (at 22 % opacity: black gives grey, red gives pink).
+    pub fn with_band_in(mut self, b: Band, c: Rgb) -> Self {
+        set_color(&mut self.colors.bands, self.bands.len(), c);
+        self.bands.push(b);
+        self
     }
 
     /// Adds a series.
@@ -256,9 +300,21 @@ impl Figure {
     where
         DB::ErrorType: 'static,
     {
+        self.draw_on(&root)?;
+        root.present().map_err(|e| self.err(e))?;
+        Ok(())
+    }
+
+    fn draw_on<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, plotters::coord::Shift>,
+    ) -> Result<(), PlotError>
+    where
+        DB::ErrorType: 'static,
+    {
         let [(x0, x1), (y0, y1)] = self.ranges()?;
         root.fill(&WHITE).map_err(|e| self.err(e))?;
-        let mut chart = ChartBuilder::on(&root)
+        let mut chart = ChartBuilder::on(root)
             .caption(&self.title, ("sans-serif", 22))
             .margin(14)
             .x_label_area_size(48)
@@ -276,7 +332,7 @@ impl Figure {
             .map_err(|e| self.err(e))?;
 
         for (k, b) in self.bands.iter().enumerate() {
-            let c = PALETTE[k % PALETTE.len()].mix(0.22);
+            let c = pick(&self.colors.bands, k).mix(0.22);
             let mut poly: Vec<(f64, f64)> = b.x.iter().copied().zip(b.hi.iter().copied()).collect();
             poly.extend(b.x.iter().copied().zip(b.lo.iter().copied()).rev());
             let poly: Vec<(f64, f64)> = poly
@@ -290,7 +346,7 @@ impl Figure {
                 .legend(move |(x, y)| Rectangle::new([(x, y - 6), (x + 20, y + 6)], c.filled()));
         }
         for (k, s) in self.series.iter().enumerate() {
-            let color = PALETTE[k % PALETTE.len()];
+            let color = pick(&self.colors.series, k);
             let pts: Vec<(f64, f64)> =
                 s.x.iter()
                     .copied()
@@ -343,7 +399,6 @@ impl Figure {
                 .draw()
                 .map_err(|e| self.err(e))?;
         }
-        root.present().map_err(|e| self.err(e))?;
         Ok(())
     }
 
@@ -383,6 +438,101 @@ impl Figure {
         }
         Ok(png_bytes)
     }
+}
+
+/// Figures stacked vertically into one image (panels `(a)`, `(b)`, … of a published figure),
+/// each panel [`PANEL_SIZE`] pixels.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stack {
+    /// File stem.
+    pub id: String,
+    /// Panels from top to bottom.
+    pub panels: Vec<Figure>,
+}
+
+/// Size of one panel of a [`Stack`] in pixels.
+pub const PANEL_SIZE: (u32, u32) = (900, 420);
+
+impl Stack {
+    /// A stack of `panels` named `id`.
+    pub fn new(id: impl Into<String>, panels: Vec<Figure>) -> Self {
+        Self {
+            id: id.into(),
+            panels,
+        }
+    }
+
+    fn size(&self) -> (u32, u32) {
+        let n = u32::try_from(self.panels.len().max(1)).unwrap_or(1);
+        (PANEL_SIZE.0, PANEL_SIZE.1 * n)
+    }
+
+    fn err(&self, reason: impl ToString) -> PlotError {
+        PlotError {
+            figure: self.id.clone(),
+            reason: reason.to_string(),
+        }
+    }
+
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: DrawingArea<DB, plotters::coord::Shift>,
+    ) -> Result<(), PlotError>
+    where
+        DB::ErrorType: 'static,
+    {
+        if self.panels.is_empty() {
+            return Err(self.err("no panels"));
+        }
+        root.fill(&WHITE).map_err(|e| self.err(e))?;
+        let areas = root.split_evenly((self.panels.len(), 1));
+        for (fig, area) in self.panels.iter().zip(&areas) {
+            fig.draw_on(area)?;
+        }
+        root.present().map_err(|e| self.err(e))?;
+        Ok(())
+    }
+
+    /// Renders the stack as one SVG document.
+    ///
+    /// # Errors
+    /// [`PlotError`] if there are no panels or a panel cannot be drawn.
+    pub fn svg(&self) -> Result<String, PlotError> {
+        ensure_font();
+        let mut out = String::new();
+        {
+            let root = SVGBackend::with_string(&mut out, self.size()).into_drawing_area();
+            self.draw(root)?;
+        }
+        Ok(out)
+    }
+
+    /// Renders the stack as one PNG image (RGB).
+    ///
+    /// # Errors
+    /// As [`Stack::svg`], or if PNG encoding fails.
+    pub fn png(&self) -> Result<Vec<u8>, PlotError> {
+        ensure_font();
+        let (w, h) = self.size();
+        let mut rgb = vec![0u8; (w * h * 3) as usize];
+        {
+            let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
+            self.draw(root)?;
+        }
+        encode_png(&rgb, w, h).map_err(|e| self.err(e))
+    }
+}
+
+fn encode_png(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, png::EncodingError> {
+    let mut png_bytes = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut png_bytes, w, h);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut writer = enc.write_header()?;
+        writer.write_image_data(rgb)?;
+    }
+    Ok(png_bytes)
 }
 
 #[cfg(test)]
@@ -437,5 +587,32 @@ mod tests {
         assert!(f.svg().is_err());
         let f = f.with_series(Series::line("bad", vec![1.0, 2.0], vec![1.0]));
         assert!(f.svg().is_err());
+    }
+
+    #[test]
+    fn colours_and_stacks() {
+        let x: Vec<f64> = (0..=10).map(f64::from).collect();
+        let a = Figure::new("a", "(a)", Axis::new("gait cycle", "%"), Axis::new("v", "deg/s"))
+            .with_band_in(
+                Band {
+                    name: "SD".into(),
+                    x: x.clone(),
+                    lo: vec![-1.0; 11],
+                    hi: vec![1.0; 11],
+                },
+                (0, 0, 0),
+            )
+            .with_series_in(Series::line("mean", x.clone(), vec![0.0; 11]), (200, 0, 0));
+        assert_eq!(a.colors.series, vec![Some((200, 0, 0))]);
+        let svg = a.svg().unwrap();
+        assert!(svg.contains("#C80000") || svg.contains("#c80000"), "series colour missing");
+        let s = Stack::new("s", vec![a.clone(), a]);
+        let svg = s.svg().unwrap();
+        assert_eq!(svg.matches("gait cycle [%]").count(), 2);
+        let png_bytes = s.png().unwrap();
+        let dec = png::Decoder::new(std::io::Cursor::new(png_bytes));
+        let reader = dec.read_info().unwrap();
+        assert_eq!(reader.info().height, 2 * PANEL_SIZE.1);
+        assert!(Stack::new("e", vec![]).svg().is_err());
     }
 }
