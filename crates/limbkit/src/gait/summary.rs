@@ -7,7 +7,7 @@
 //!    preferably `flex`), and knee/hip/ankle moments per kg where given;
 //! 2. gap filling up to [`StrideBounds::max_gap_s`] and, only if asked, the zero-phase low-pass
 //!    ([`super::filter::LowPass`]) on marker coordinates (before the angles) or on angle
-//!    columns;
+//!    columns; moment columns are used as given (inverse-dynamics output is already filtered);
 //! 3. angular speed by central differences ([`super::filter::derivative`]);
 //! 4. heel strikes and toe-offs ([`super::events`]);
 //! 5. strides ([`super::stride`]) with exclusion, then mean ± SD curves over the included strides
@@ -590,17 +590,32 @@ fn gap_times(rec: &Recording, gaps: &[Gap]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// Runs the gait pipeline (see the module doc) on one side of `rec`.
+/// Per-sample joint signals of one side, after gap filling and the optional low-pass (SI:
+/// rad, N·m/kg): steps 1–2 of [`analyze`], exposed for checks against other tools.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointSeries {
+    /// Time stamps (s).
+    pub time_s: Vec<f64>,
+    /// Hip, knee, ankle angles (rad), where available.
+    pub angles: [Option<Vec<f64>>; 3],
+    /// Hip, knee, ankle moments (N·m/kg), where available.
+    pub moments: [Option<Vec<f64>>; 3],
+    /// Where each came from.
+    pub channels: Vec<(String, String)>,
+    /// What the hip angle is measured against, when computed from markers.
+    pub hip_reference: Option<HipReference>,
+    tracks: Option<PlanarMarkers>,
+    long_gaps: Vec<(String, Vec<(f64, f64)>)>,
+    warnings: Vec<String>,
+}
+
+/// Steps 1–2 of [`analyze`]: joint angles (and moments) per sample, gap-filled and, if asked,
+/// low-pass filtered.
 ///
 /// # Errors
-/// [`GaitError`] for missing, ambiguous or badly-united columns, a malformed option, no way to
-/// find heel strikes, or fewer than `min_strides` strides passing every check.
-pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, GaitError> {
-    if opts.n_points < 2 {
-        return Err(GaitError::option("points", "a normalised stride needs at least 2 points"));
-    }
+/// As [`analyze`].
+pub fn joint_series(rec: &Recording, opts: &AnalysisOptions) -> Result<JointSeries, GaitError> {
     let side = opts.side;
-    let dt = 1.0 / rec.rate_hz;
     let max_gap = opts.bounds.max_gap_s;
     if !(max_gap.is_finite() && max_gap >= 0.0) {
         return Err(GaitError::option("max gap", format!("{max_gap} s is not a duration")));
@@ -705,7 +720,8 @@ pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, G
                 v.iter_mut().for_each(|x| *x = -*x);
             }
             let gaps = filter::fill_gaps(&mut v, max_gap_n);
-            if let Some(lp) = &opts.lowpass {
+            // Moments come from an inverse-dynamics tool that has filtered its inputs already.
+            if let (Some(lp), false) = (&opts.lowpass, moment) {
                 lp.apply(&mut v, rec.rate_hz)?;
             }
             let key = if moment {
@@ -724,6 +740,40 @@ pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, G
             *slot = Some(v);
         }
     }
+    Ok(JointSeries {
+        time_s: rec.time_s.clone(),
+        angles: angle_sig,
+        moments: moment_sig,
+        channels: channels_used,
+        hip_reference: marker_angles.as_ref().map(|a| a.hip_reference),
+        tracks,
+        long_gaps,
+        warnings,
+    })
+}
+
+/// Runs the gait pipeline (see the module doc) on one side of `rec`.
+///
+/// # Errors
+/// [`GaitError`] for missing, ambiguous or badly-united columns, a malformed option, no way to
+/// find heel strikes, or fewer than `min_strides` strides passing every check.
+pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, GaitError> {
+    if opts.n_points < 2 {
+        return Err(GaitError::option("points", "a normalised stride needs at least 2 points"));
+    }
+    let side = opts.side;
+    let dt = 1.0 / rec.rate_hz;
+    let max_gap = opts.bounds.max_gap_s;
+    let JointSeries {
+        angles: angle_sig,
+        moments: moment_sig,
+        channels: channels_used,
+        hip_reference,
+        tracks,
+        long_gaps,
+        mut warnings,
+        ..
+    } = joint_series(rec, opts)?;
     let Some(knee) = angle_sig[1].clone() else {
         return Err(GaitError::MissingColumn {
             source_name: rec.source.clone(),
@@ -1088,7 +1138,7 @@ pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, G
         max_gap_s: max_gap,
         heel_strike_method: method.describe(),
         channels: channels_used,
-        hip_reference: marker_angles.as_ref().map(|a| a.hip_reference),
+        hip_reference,
         heel_strikes_s: hs,
         toe_offs_s: to,
         n_strides: strides.len(),
