@@ -322,7 +322,9 @@ mod tests {
         assert!(Biquad::butter2_lowpass(50.0, 100.0).is_err());
         assert!(Biquad::butter2_lowpass(0.0, 100.0).is_err());
         assert!(Biquad::butter2_lowpass(f64::NAN, 100.0).is_err());
-        assert!(LowPass { cutoff_hz: 45.0 }.pass(100.0).is_err());
+        assert!(LowPass { cutoff_hz: 55.0 }.pass(100.0).is_err());
+        // With pre-warping the corrected pass cutoff stays below Nyquist for any valid cutoff.
+        assert!(LowPass { cutoff_hz: 45.0 }.pass(100.0).is_ok());
     }
 
     #[test]

@@ -5,7 +5,9 @@
 //!   comment;
 //! * the header is the first non-comment line if any of its fields is not a number; otherwise
 //!   (all numbers) it is the last comment line before the data, with the comment sign removed
-//!   (GaitAnalysisToolKit's `% TimeStamp …`), which must have as many fields as the data;
+//!   (GaitAnalysisToolKit's `% TimeStamp …`), which must have as many fields as the data. A first
+//!   line with a few non-numbers after such a comment line is data with corrupt cells, not a
+//!   header;
 //! * the delimiter, unless given, is the first of tab, comma, semicolon found in the header
 //!   line, else runs of whitespace; fields are trimmed;
 //! * a cell `NaN`, `nan`, `NA`, `N/A` or empty is a missing sample (NaN); `inf` and anything
@@ -143,7 +145,13 @@ pub fn parse_table(
         };
         let fields = delim.split(line);
         if header.is_none() {
-            let numeric = fields.iter().all(|f| cell(f).is_ok());
+            // A line is data if all its fields are numbers, or if most are and a comment line
+            // with as many fields precedes it (then the odd cell is reported as corrupt).
+            let n_num = fields.iter().filter(|f| cell(f).is_ok()).count();
+            let comment_fits = comments.last().is_some_and(|(_, c)| {
+                delimiter.unwrap_or_else(|| Delimiter::detect(c)).split(c).len() == fields.len()
+            });
+            let numeric = n_num == fields.len() || (comment_fits && 2 * n_num > fields.len());
             if numeric {
                 // The header is the last comment line, split with the same delimiter.
                 let Some((cl, c)) = comments.last() else {
