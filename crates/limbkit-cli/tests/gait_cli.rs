@@ -73,7 +73,13 @@ fn summarize_json_has_the_issue_fields() {
     assert!(v["knee_rom_sd_deg"].is_number());
     let c = &v["curves"];
     assert_eq!(c["pct"].as_array().unwrap().len(), 101);
-    for k in ["knee_mean_deg", "knee_sd_deg", "knee_speed_mean_deg_s", "hip_mean_deg", "ankle_sd_deg"] {
+    for k in [
+        "knee_mean_deg",
+        "knee_sd_deg",
+        "knee_speed_mean_deg_s",
+        "hip_mean_deg",
+        "ankle_sd_deg",
+    ] {
         assert_eq!(c[k].as_array().map(Vec::len), Some(101), "curves lack {k}");
     }
     assert_eq!(v["lowpass_hz"], 6.0);
@@ -148,12 +154,30 @@ fn bad_input_exits_2_naming_the_problem() {
     let raw = std::fs::read(data("csu_hmc_treadmill_2d/rawdata.txt")).unwrap();
     // Truncated file.
     let cut = write("cut", "cut.txt", &raw[..raw.len() - 25]);
-    let o = limbkit(&["gait", "summarize", &cut, "--markers", "leg2d,unit=m", "--heel-strike", "force:FP2.ForY>20N"]);
+    let o = limbkit(&[
+        "gait",
+        "summarize",
+        &cut,
+        "--markers",
+        "leg2d,unit=m",
+        "--heel-strike",
+        "force:FP2.ForY>20N",
+    ]);
     expect_input_error(&o, &["truncated", "cut.txt"]);
     // Corrupt cell.
-    let text = String::from_utf8(raw.clone()).unwrap().replacen("0.83456", "0.8x456", 1);
+    let text = String::from_utf8(raw.clone())
+        .unwrap()
+        .replacen("0.83456", "0.8x456", 1);
     let bad = write("bad", "bad.txt", text.as_bytes());
-    let o = limbkit(&["gait", "summarize", &bad, "--markers", "leg2d,unit=m", "--heel-strike", "force:FP2.ForY>20N"]);
+    let o = limbkit(&[
+        "gait",
+        "summarize",
+        &bad,
+        "--markers",
+        "leg2d,unit=m",
+        "--heel-strike",
+        "force:FP2.ForY>20N",
+    ]);
     expect_input_error(&o, &["line 2", "RLEK.PosX", "0.8x456"]);
     // Corrupt C3D.
     let c3d = std::fs::read(data("csu_hmc_treadmill_2d/rawdata.c3d")).unwrap();
@@ -164,18 +188,56 @@ fn bad_input_exits_2_naming_the_problem() {
     let o = treadmill(&[]);
     assert!(o.status.success());
     let f = data("csu_hmc_treadmill_2d/rawdata.txt");
-    let o = limbkit(&["gait", "summarize", &f, "--markers", "leg2d,unit=m", "--heel-strike", "force:FP9.ForY>20N"]);
+    let o = limbkit(&[
+        "gait",
+        "summarize",
+        &f,
+        "--markers",
+        "leg2d,unit=m",
+        "--heel-strike",
+        "force:FP9.ForY>20N",
+    ]);
     expect_input_error(&o, &["FP9.ForY", "FP2.ForY"]);
     // Missing knee angle.
-    let o = limbkit(&["gait", "summarize", &f, "--heel-strike", "force:FP2.ForY>20N"]);
+    let o = limbkit(&[
+        "gait",
+        "summarize",
+        &f,
+        "--heel-strike",
+        "force:FP2.ForY>20N",
+    ]);
     expect_input_error(&o, &["knee", "--column"]);
     // Wrong unit: a force unit for an angle column; degrees declared as radians by omission.
     let mot = data("fukuchi2018_gaitkit_example/angles_sagittal.csv");
-    let o = limbkit(&["gait", "summarize", &mot, "--column", "knee=right_knee_flexion_deg:N", "--heel-strike", "times:0.54,1.6133"]);
+    let o = limbkit(&[
+        "gait",
+        "summarize",
+        &mot,
+        "--column",
+        "knee=right_knee_flexion_deg:N",
+        "--heel-strike",
+        "times:0.54,1.6133",
+    ]);
     expect_input_error(&o, &["--column", "force", "angle"]);
-    let o = limbkit(&["gait", "summarize", &mot, "--column", "knee=right_knee_flexion_deg:rad", "--heel-strike", "times:0.54,1.6133"]);
+    let o = limbkit(&[
+        "gait",
+        "summarize",
+        &mot,
+        "--column",
+        "knee=right_knee_flexion_deg:rad",
+        "--heel-strike",
+        "times:0.54,1.6133",
+    ]);
     expect_input_error(&o, &["right_knee_flexion_deg", "deg"]);
-    let o = limbkit(&["gait", "summarize", &f, "--markers", "leg2d,unit=mm", "--heel-strike", "force:FP2.ForY>20N"]);
+    let o = limbkit(&[
+        "gait",
+        "summarize",
+        &f,
+        "--markers",
+        "leg2d,unit=mm",
+        "--heel-strike",
+        "force:FP2.ForY>20N",
+    ]);
     expect_input_error(&o, &["thigh", "unit"]);
     let o = treadmill(&["--lowpass", "6 deg"]);
     expect_input_error(&o, &["--lowpass", "frequency"]);
@@ -185,7 +247,15 @@ fn bad_input_exits_2_naming_the_problem() {
     let o = limbkit(&["gait", "summarize", &p, "--heel-strike", "times:0,0.02"]);
     expect_input_error(&o, &["knee_flexion_deg", "no finite value"]);
     // Too few strides: one heel strike.
-    let o = limbkit(&["gait", "summarize", &f, "--markers", "leg2d,unit=m", "--heel-strike", "times:7.21"]);
+    let o = limbkit(&[
+        "gait",
+        "summarize",
+        &f,
+        "--markers",
+        "leg2d,unit=m",
+        "--heel-strike",
+        "times:7.21",
+    ]);
     expect_input_error(&o, &["too few strides", "1 right heel strike"]);
     // A stride touching an unfilled gap is excluded with the reason (the other one remains).
     let o = treadmill(&["--max-gap", "0 s", "--format", "json"]);
@@ -199,6 +269,12 @@ fn bad_input_exits_2_naming_the_problem() {
     expect_input_error(&o, &["--side"]);
     let o = limbkit(&["gait", "summarize", &f, "--markers", "elbow=X"]);
     expect_input_error(&o, &["--markers", "elbow"]);
-    let o = limbkit(&["gait", "summarize", "/nonexistent/walk.csv", "--heel-strike", "kinematic"]);
+    let o = limbkit(&[
+        "gait",
+        "summarize",
+        "/nonexistent/walk.csv",
+        "--heel-strike",
+        "kinematic",
+    ]);
     expect_input_error(&o, &["cannot read"]);
 }

@@ -42,7 +42,11 @@ fn csv(rel: &str) -> Vec<(String, Vec<f64>)> {
 }
 
 fn col<'a>(cols: &'a [(String, Vec<f64>)], name: &str) -> &'a [f64] {
-    &cols.iter().find(|c| c.0 == name).unwrap_or_else(|| panic!("{name}")).1
+    &cols
+        .iter()
+        .find(|c| c.0 == name)
+        .unwrap_or_else(|| panic!("{name}"))
+        .1
 }
 
 fn public() -> serde_json::Value {
@@ -95,8 +99,16 @@ fn treadmill_strides_from_the_force_plate_match_provenance() {
             .collect();
         let lo = inside.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = inside.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        assert!((st.knee_min_deg - lo).abs() < 1e-3, "{} vs {lo}", st.knee_min_deg);
-        assert!((st.knee_max_deg - hi).abs() < 1e-3, "{} vs {hi}", st.knee_max_deg);
+        assert!(
+            (st.knee_min_deg - lo).abs() < 1e-3,
+            "{} vs {lo}",
+            st.knee_min_deg
+        );
+        assert!(
+            (st.knee_max_deg - hi).abs() < 1e-3,
+            "{} vs {hi}",
+            st.knee_max_deg
+        );
     }
     // Both strides included: SD defined; the mean curve has 101 points.
     assert!(s.knee_rom_sd_deg.is_some());
@@ -200,15 +212,26 @@ fn check_against_public(s: &GaitSummary, r: &serde_json::Value, with_events: boo
             (st.duration_s, "duration_s"),
             (st.toe_off_s.unwrap(), "toe_off_s"),
         ] {
-            assert!((got - f(&p[key])).abs() < 0.02, "{side} {key}: {got} vs {}", p[key]);
+            assert!(
+                (got - f(&p[key])).abs() < 0.02,
+                "{side} {key}: {got} vs {}",
+                p[key]
+            );
         }
         for (got, key) in [
             (st.knee_min_deg, "knee_min_deg"),
             (st.knee_max_deg, "knee_max_deg"),
             (st.knee_rom_deg, "knee_rom_deg"),
-            (st.peak_swing_knee_flexion_deg, "peak_swing_knee_flexion_deg"),
+            (
+                st.peak_swing_knee_flexion_deg,
+                "peak_swing_knee_flexion_deg",
+            ),
         ] {
-            assert!((got - f(&p[key])).abs() < 0.3, "{side} {key}: {got} vs {}", p[key]);
+            assert!(
+                (got - f(&p[key])).abs() < 0.3,
+                "{side} {key}: {got} vs {}",
+                p[key]
+            );
         }
         // Percent-of-stride timings: 0.02 s of a 1.08 s stride is 1.9 %.
         let tol_pct = 0.02 / st.duration_s * 100.0;
@@ -226,7 +249,11 @@ fn check_against_public(s: &GaitSummary, r: &serde_json::Value, with_events: boo
         let c = s.curves.get(key).unwrap();
         for (k, v) in r[rkey].as_array().unwrap().iter().enumerate() {
             let got = c.mean[10 * k];
-            assert!((got - f(v)).abs() < 0.3, "{side} {key} at {}%: {got} vs {v}", 10 * k);
+            assert!(
+                (got - f(v)).abs() < 0.3,
+                "{side} {key} at {}%: {got} vs {v}",
+                10 * k
+            );
             assert!(c.sd[10 * k].is_none());
         }
     }
@@ -252,7 +279,11 @@ fn fukuchi_angles_match_the_independent_script() {
             ..AnalysisOptions::default()
         };
         let j = joint_series(&rec, &opts).unwrap();
-        for (k, name) in [(0, "thigh_angle_deg"), (1, "knee_flexion_deg"), (2, "ankle_dorsiflexion_deg")] {
+        for (k, name) in [
+            (0, "thigh_angle_deg"),
+            (1, "knee_flexion_deg"),
+            (2, "ankle_dorsiflexion_deg"),
+        ] {
             let theirs = col(&r, &format!("{side}_{name}"));
             let err = j.angles[k]
                 .as_ref()
@@ -295,12 +326,20 @@ fn c3d_file_reads_like_the_text_file() {
     assert_eq!(cx.unit.as_deref(), Some("mm"));
     let tx = t.channel("RLEK.PosX").unwrap();
     for (a, b) in cx.values.iter().zip(&tx.values) {
-        assert!((a / 1000.0 - b).abs() < 1e-6 || (a.is_nan() && b.is_nan()), "{a} {b}");
+        assert!(
+            (a / 1000.0 - b).abs() < 1e-6 || (a.is_nan() && b.is_nan()),
+            "{a} {b}"
+        );
     }
     let cz = c.channel("RLM_z").unwrap();
     assert_eq!(
         cz.values.iter().filter(|v| v.is_nan()).count(),
-        t.channel("RLM.PosY").unwrap().values.iter().filter(|v| v.is_nan()).count()
+        t.channel("RLM.PosY")
+            .unwrap()
+            .values
+            .iter()
+            .filter(|v| v.is_nan())
+            .count()
     );
     // Stored events: foot strikes at 0.21, 1.41, 2.60 s (file time = text time − 7.00 s).
     let opts = AnalysisOptions {
@@ -333,7 +372,10 @@ fn schwartz_free_curve_loads_with_mean_and_sd() {
     let p = public();
     let table = builtin::schwartz2008().unwrap();
     assert_eq!(table.pct.len(), 51);
-    assert_eq!(table.groups(), vec!["VerySlow", "Slow", "Free", "Fast", "VeryFast"]);
+    assert_eq!(
+        table.groups(),
+        vec!["VerySlow", "Slow", "Free", "Fast", "VeryFast"]
+    );
     for group in ["VerySlow", "Slow", "Free", "Fast", "VeryFast"] {
         let r = &p["schwartz2008_normative"][group];
         for (joint, name) in [
@@ -346,17 +388,31 @@ fn schwartz_free_curve_loads_with_mean_and_sd() {
             for k in 0..11 {
                 let m = f(&r[format!("{name}_mean_curve_deg")][k]);
                 let s = f(&r[format!("{name}_sd_curve_deg")][k]);
-                assert!((c.mean[5 * k].to_degrees() - m).abs() < 1e-3, "{group} {name} {k}");
-                assert!((sd[5 * k].to_degrees() - s).abs() < 1e-3, "{group} {name} sd {k}");
+                assert!(
+                    (c.mean[5 * k].to_degrees() - m).abs() < 1e-3,
+                    "{group} {name} {k}"
+                );
+                assert!(
+                    (sd[5 * k].to_degrees() - s).abs() < 1e-3,
+                    "{group} {name} sd {k}"
+                );
             }
         }
         let t = limbkit::gait::DesignTargets::from_normative(&table, group, None).unwrap();
         let rom = t.knee_rom_rad().to_degrees();
-        assert!((rom - f(&r["knee_rom_of_mean_curve_deg"])).abs() < 1e-3, "{group} {rom}");
+        assert!(
+            (rom - f(&r["knee_rom_of_mean_curve_deg"])).abs() < 1e-3,
+            "{group} {rom}"
+        );
         let (lo, hi) = t.knee_rom_interval_rad();
         assert!((hi.to_degrees() - f(&r["peak_knee_flexion_mean_deg"])).abs() < 1e-3);
         assert!((lo.to_degrees() - f(&r["min_knee_flexion_mean_deg"])).abs() < 1e-3);
-        let ipk = t.knee.values.iter().enumerate().fold(0, |b, (i, v)| if *v > t.knee.values[b] { i } else { b });
+        let ipk = t
+            .knee
+            .values
+            .iter()
+            .enumerate()
+            .fold(0, |b, (i, v)| if *v > t.knee.values[b] { i } else { b });
         assert!((t.knee.pct[ipk] - f(&r["peak_knee_flexion_at_pct"])).abs() < 1e-9);
         let sd_pk = t.knee.sd.as_ref().unwrap()[ipk].to_degrees();
         assert!((sd_pk - f(&r["peak_knee_flexion_sd_deg"])).abs() < 1e-3);
@@ -396,8 +452,15 @@ fn treadmill_targets_carry_measured_moments() {
     };
     let want = 0.5 * (peak(7.21, 8.41) + peak(8.41, 9.60));
     let m = t.knee_moment_demand();
-    assert!((m.peak_n_m_per_kg - want).abs() < 1e-6, "{} vs {want}", m.peak_n_m_per_kg);
-    assert!(matches!(m.source, limbkit::gait::summary::MomentSource::Measured { .. }));
+    assert!(
+        (m.peak_n_m_per_kg - want).abs() < 1e-6,
+        "{} vs {want}",
+        m.peak_n_m_per_kg
+    );
+    assert!(matches!(
+        m.source,
+        limbkit::gait::summary::MomentSource::Measured { .. }
+    ));
     let (lo, hi) = t.knee_rom_interval_rad();
     assert!(lo.to_degrees() > -5.0 && hi.to_degrees() > 55.0);
     // The curve is periodic in phase.
@@ -413,8 +476,13 @@ fn read_errors_name_what_is_wrong() {
     assert!(e.to_string().contains("truncated"), "{e}");
     // Corrupt C3D: truncated data section and a damaged header.
     let c3d = bytes("csu_hmc_treadmill_2d/rawdata.c3d");
-    let e = read::read(&c3d[..c3d.len() - 2000], "cut.c3d", None, &ReadOptions::default())
-        .unwrap_err();
+    let e = read::read(
+        &c3d[..c3d.len() - 2000],
+        "cut.c3d",
+        None,
+        &ReadOptions::default(),
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("truncated"), "{e}");
     let mut bad = c3d.clone();
     bad[1] = 0;

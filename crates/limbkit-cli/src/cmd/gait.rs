@@ -25,7 +25,7 @@ pub(crate) enum GaitCommand {
     /// Strides, per-stride knee figures, mean ± SD curves (seed 000 Figure 6) and design targets
     /// from a gait recording (CSV/TSV/text, C3D, OpenSim .mot/.sto) or a normative table.
     #[command(after_help = SUMMARIZE_HELP)]
-    Summarize(SummarizeArgs),
+    Summarize(Box<SummarizeArgs>),
 }
 
 const SUMMARIZE_HELP: &str = "\

@@ -168,7 +168,9 @@ impl std::str::FromStr for MarkerSpec {
             spec.roles.push((role, names));
         };
         if text.trim().is_empty() {
-            return Err(err("empty marker spec; e.g. 'leg2d' or 'hip=RGTRO,knee=RLEK,ankle=RLM'".into()));
+            return Err(err(
+                "empty marker spec; e.g. 'leg2d' or 'hip=RGTRO,knee=RLEK,ankle=RLM'".into(),
+            ));
         }
         for item in text.split(',') {
             let item = item.trim();
@@ -186,11 +188,7 @@ impl std::str::FromStr for MarkerSpec {
                     }
                 };
                 for (role, m) in table {
-                    set(
-                        &mut spec,
-                        *role,
-                        m.split('+').map(str::to_string).collect(),
-                    );
+                    set(&mut spec, *role, m.split('+').map(str::to_string).collect());
                 }
                 continue;
             };
@@ -205,7 +203,9 @@ impl std::str::FromStr for MarkerSpec {
                 }
                 "forward" | "up" => {
                     let ax = LabAxis::parse(value).ok_or_else(|| {
-                        err(format!("{key}={value}: the axis must be x, y or z, optionally with a sign (-x)"))
+                        err(format!(
+                            "{key}={value}: the axis must be x, y or z, optionally with a sign (-x)"
+                        ))
                     })?;
                     if key == "forward" {
                         spec.forward = Some(ax);
@@ -569,10 +569,19 @@ mod tests {
         let s: MarkerSpec = "gaitkit,toe={side}_heel,forward=-x,up=z".parse().unwrap();
         let toe = s.roles.iter().find(|r| r.0 == Role::Toe).unwrap();
         assert_eq!(toe.1, vec!["{side}_heel".to_string()]);
-        assert_eq!(s.forward.unwrap().negated, true);
+        assert!(s.forward.unwrap().negated);
         assert_eq!(fill_side("{S}HEE", Side::Left), "LHEE");
         assert_eq!(fill_side("{side}_toe", Side::Right), "right_toe");
-        for bad in ["", "foo", "elbow=X", "hip=", "hip=A+B", "unit=kg", "up=w", "forward=x,up=x"] {
+        for bad in [
+            "",
+            "foo",
+            "elbow=X",
+            "hip=",
+            "hip=A+B",
+            "unit=kg",
+            "up=w",
+            "forward=x,up=x",
+        ] {
             let e = bad.parse::<MarkerSpec>().unwrap_err();
             assert!(e.to_string().starts_with("--markers"), "{bad}: {e}");
         }

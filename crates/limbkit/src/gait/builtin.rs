@@ -11,7 +11,9 @@
 use super::angles::MarkerSpec;
 use super::events::HeelStrikeSpec;
 use super::read::{self, NormativeTable, ReadOptions};
-use super::summary::{AnalysisOptions, ColumnRole, ColumnSpec, DesignTargets, GaitSummary, analyze};
+use super::summary::{
+    AnalysisOptions, ColumnRole, ColumnSpec, DesignTargets, GaitSummary, analyze,
+};
 use super::{Channel, GaitError, Joint, Recording, Side};
 
 /// `data/gait/schwartz2008_normative/schwartz2008_sagittal_mean_sd.csv`.
@@ -19,7 +21,8 @@ pub const SCHWARTZ2008_CSV: &str =
     include_str!("../../../../data/gait/schwartz2008_normative/schwartz2008_sagittal_mean_sd.csv");
 
 /// `data/gait/csu_hmc_treadmill_2d/rawdata.txt` (markers in m, force in N, 100 Hz).
-pub const TREADMILL_RAW: &str = include_str!("../../../../data/gait/csu_hmc_treadmill_2d/rawdata.txt");
+pub const TREADMILL_RAW: &str =
+    include_str!("../../../../data/gait/csu_hmc_treadmill_2d/rawdata.txt");
 
 /// `data/gait/csu_hmc_treadmill_2d/refresults_leg2d_velocities_moments.csv` (from
 /// `refresults.mat`; moments in N·m/kg, ankle sign turned to dorsiflexion +).
@@ -75,7 +78,10 @@ pub fn treadmill() -> Result<Recording, GaitError> {
         &ReadOptions::default(),
     )?
     else {
-        return Err(GaitError::option("built-in", "treadmill data is not a time series"));
+        return Err(GaitError::option(
+            "built-in",
+            "treadmill data is not a time series",
+        ));
     };
     rec.source = name.to_string();
     let moments = read::text::parse_table(TREADMILL_MOMENTS.as_bytes(), name, None)?;

@@ -119,9 +119,7 @@ impl std::str::FromStr for HeelStrikeSpec {
                     let b = b
                         .strip_prefix("toe-off:")
                         .or_else(|| b.strip_prefix("toe_off:"))
-                        .ok_or_else(|| {
-                            err(format!("'{b}': after ';' write toe-off:t1,t2,.."))
-                        })?;
+                        .ok_or_else(|| err(format!("'{b}': after ';' write toe-off:t1,t2,..")))?;
                     (a, Some(b))
                 }
                 None => (rest, None),
@@ -165,10 +163,13 @@ pub fn force_events(time_s: &[f64], force_n: &[f64], threshold_n: f64, above: bo
         return GaitEvents::default();
     }
     let mut contact: Vec<bool> = Vec::with_capacity(n);
-    for k in 0..n {
-        let f = force_n[k];
+    for &f in &force_n[..n] {
         let c = if f.is_finite() {
-            if above { f > threshold_n } else { f < threshold_n }
+            if above {
+                f > threshold_n
+            } else {
+                f < threshold_n
+            }
         } else {
             contact.last().copied().unwrap_or(false)
         };
@@ -284,7 +285,9 @@ mod tests {
             }
         );
         let s: HeelStrikeSpec = "force:Fz1<-0.02 kN".parse().unwrap();
-        assert!(matches!(s, HeelStrikeSpec::Force { threshold_n, above: false, .. } if (threshold_n + 20.0).abs() < 1e-12));
+        assert!(
+            matches!(s, HeelStrikeSpec::Force { threshold_n, above: false, .. } if (threshold_n + 20.0).abs() < 1e-12)
+        );
         let s: HeelStrikeSpec = "times:7.21,8.41 s,9600ms;toe-off:7.99".parse().unwrap();
         assert_eq!(
             s,
@@ -293,9 +296,23 @@ mod tests {
                 toe_offs: vec![7.99]
             }
         );
-        assert_eq!("kinematic".parse::<HeelStrikeSpec>().unwrap(), HeelStrikeSpec::Kinematic);
-        assert_eq!("events".parse::<HeelStrikeSpec>().unwrap(), HeelStrikeSpec::Stored);
-        for bad in ["force:Fz", "force:>20N", "force:Fz>20 deg", "times:2,1", "times:", "zeni", "times:1,2;3"] {
+        assert_eq!(
+            "kinematic".parse::<HeelStrikeSpec>().unwrap(),
+            HeelStrikeSpec::Kinematic
+        );
+        assert_eq!(
+            "events".parse::<HeelStrikeSpec>().unwrap(),
+            HeelStrikeSpec::Stored
+        );
+        for bad in [
+            "force:Fz",
+            "force:>20N",
+            "force:Fz>20 deg",
+            "times:2,1",
+            "times:",
+            "zeni",
+            "times:1,2;3",
+        ] {
             let e = bad.parse::<HeelStrikeSpec>().unwrap_err();
             assert!(e.to_string().starts_with("--heel-strike"), "{bad}: {e}");
         }

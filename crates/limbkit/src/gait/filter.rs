@@ -308,7 +308,11 @@ mod tests {
             let bq = LowPass { cutoff_hz: f }.pass(fs).unwrap();
             let g = bq.gain(f, fs);
             // Two passes: |H|² = 1/2 at the stated cutoff.
-            assert!((g * g - 0.5f64.sqrt()).abs() < 1e-12, "{f} Hz at {fs}: {}", g * g);
+            assert!(
+                (g * g - 0.5f64.sqrt()).abs() < 1e-12,
+                "{f} Hz at {fs}: {}",
+                g * g
+            );
             // Unit DC gain, and a single pass is −3 dB at its own design frequency.
             assert!((bq.gain(0.0, fs) - 1.0).abs() < 1e-12);
         }
@@ -334,7 +338,10 @@ mod tests {
         let gaps = fill_gaps(&mut x, 3);
         assert_eq!(&x[..4], &[0.0, 1.0, 2.0, 3.0]);
         assert!(x[4..8].iter().all(|v| v.is_nan()));
-        assert_eq!(gaps, vec![Gap { start: 4, len: 4 }, Gap { start: 9, len: 1 }]);
+        assert_eq!(
+            gaps,
+            vec![Gap { start: 4, len: 4 }, Gap { start: 9, len: 1 }]
+        );
         let mut y = vec![nan, 1.0, 2.0];
         assert_eq!(fill_gaps(&mut y, 5), vec![Gap { start: 0, len: 1 }]);
     }
@@ -361,10 +368,10 @@ mod tests {
         let w = 2.0 * std::f64::consts::PI;
         let x: Vec<f64> = (0..101).map(|k| (w * k as f64 * dt).sin()).collect();
         let d = derivative(&x, dt);
-        for k in 1..100 {
+        for (k, dk) in d.iter().enumerate().take(100).skip(1) {
             let exact = w * (w * k as f64 * dt).cos();
             // Central difference error ≈ ω³ dt² / 6 · |cos| ≤ 0.0042.
-            assert!((d[k] - exact).abs() < 5e-3, "{k}");
+            assert!((dk - exact).abs() < 5e-3, "{k}");
         }
         let mut y = x.clone();
         y[50] = f64::NAN;

@@ -66,7 +66,9 @@ pub enum GaitError {
         available: String,
     },
     /// More than one column fits and none was named.
-    #[error("{source_name}: several columns could be the {wanted}: {candidates}; name one with {hint}")]
+    #[error(
+        "{source_name}: several columns could be the {wanted}: {candidates}; name one with {hint}"
+    )]
     AmbiguousColumn {
         /// The file.
         source_name: String,

@@ -6,7 +6,9 @@
 
 use super::summary::GaitSummary;
 use crate::error::Error;
-use crate::report::{Axis, Band, Figure, OutputSet, Report, Section, Series, Stack, Table, fmt_num};
+use crate::report::{
+    Axis, Band, Figure, OutputSet, Report, Section, Series, Stack, Table, fmt_num,
+};
 
 const BLACK: (u8, u8, u8) = (0, 0, 0);
 const RED: (u8, u8, u8) = (200, 0, 0);
@@ -21,7 +23,12 @@ fn panel(
 ) -> Option<Figure> {
     let c = s.curves.get(key)?;
     let x = s.curves.pct.clone();
-    let mut fig = Figure::new(format!("gait_{key}"), title, Axis::new("gait cycle", "%"), Axis::new(quantity, unit));
+    let mut fig = Figure::new(
+        format!("gait_{key}"),
+        title,
+        Axis::new("gait cycle", "%"),
+        Axis::new(quantity, unit),
+    );
     if c.sd.iter().all(Option::is_some) {
         let sd: Vec<f64> = c.sd.iter().map(|v| v.unwrap_or(0.0)).collect();
         fig = fig.with_band_in(
@@ -35,7 +42,11 @@ fn panel(
         );
     }
     Some(fig.with_series_in(
-        Series::line(format!("mean of {} strides", s.n_strides), x, c.mean.clone()),
+        Series::line(
+            format!("mean of {} strides", s.n_strides),
+            x,
+            c.mean.clone(),
+        ),
         color,
     ))
 }
@@ -162,7 +173,8 @@ impl GaitSummary {
             }
             sec = sec.table("Excluded strides", ex);
         }
-        let mut sec2 = Section::new("Knee kinematics over the gait cycle (after seed 000 Figure 6)");
+        let mut sec2 =
+            Section::new("Knee kinematics over the gait cycle (after seed 000 Figure 6)");
         sec2.blocks.push(crate::report::Block::Svg {
             caption: "(a) knee angular speed, mean (black) ± 1 SD (grey); (b) knee angle, mean (red) ± 1 SD (pink)".into(),
             svg,
@@ -184,7 +196,10 @@ impl GaitSummary {
         ));
         let mut report = Report::new(
             "limbkit gait summary",
-            format!("limbkit {} · strides, mean ± SD curves, design targets", crate::VERSION),
+            format!(
+                "limbkit {} · strides, mean ± SD curves, design targets",
+                crate::VERSION
+            ),
         )
         .section(sec)
         .section(sec2)

@@ -55,9 +55,11 @@ impl std::str::FromStr for ColumnSpec {
     type Err = GaitError;
     fn from_str(s: &str) -> Result<Self, GaitError> {
         let err = |r: String| GaitError::option("--column", r);
-        let (key, rest) = s
-            .split_once('=')
-            .ok_or_else(|| err(format!("'{s}': write joint=NAME[:unit], e.g. knee=knee_flexion:deg")))?;
+        let (key, rest) = s.split_once('=').ok_or_else(|| {
+            err(format!(
+                "'{s}': write joint=NAME[:unit], e.g. knee=knee_flexion:deg"
+            ))
+        })?;
         let role = match key.trim() {
             "hip" => ColumnRole::Angle(Joint::Hip),
             "knee" => ColumnRole::Angle(Joint::Knee),
@@ -302,7 +304,11 @@ impl PeriodicCurve {
     /// Smallest and largest value.
     pub fn range(&self) -> (f64, f64) {
         let lo = self.values.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = self.values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let hi = self
+            .values
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
         (lo, hi)
     }
 }
@@ -509,14 +515,16 @@ fn mean_sd(v: &[f64]) -> (f64, Option<f64>) {
 }
 
 /// Picks the column for a joint angle or moment by name when none was given.
-fn auto_column<'a>(
-    rec: &'a Recording,
+fn auto_column(
+    rec: &Recording,
     side: Side,
     joint: Joint,
     moment: bool,
-) -> Result<Option<&'a super::Channel>, GaitError> {
+) -> Result<Option<&super::Channel>, GaitError> {
     let j = joint.name();
-    let excluded = ["sd", "std", "vel", "speed", "power", "force", "_x", "_y", "_z", "pos"];
+    let excluded = [
+        "sd", "std", "vel", "speed", "power", "force", "_x", "_y", "_z", "pos",
+    ];
     let mut cands: Vec<(&super::Channel, u8)> = Vec::new();
     for c in &rec.channels {
         let l = c.name.to_ascii_lowercase();
@@ -618,7 +626,10 @@ pub fn joint_series(rec: &Recording, opts: &AnalysisOptions) -> Result<JointSeri
     let side = opts.side;
     let max_gap = opts.bounds.max_gap_s;
     if !(max_gap.is_finite() && max_gap >= 0.0) {
-        return Err(GaitError::option("max gap", format!("{max_gap} s is not a duration")));
+        return Err(GaitError::option(
+            "max gap",
+            format!("{max_gap} s is not a duration"),
+        ));
     }
     let max_gap_n = (max_gap * rec.rate_hz + 1e-9).floor() as usize;
     let mut warnings = Vec::new();
@@ -656,7 +667,10 @@ pub fn joint_series(rec: &Recording, opts: &AnalysisOptions) -> Result<JointSeri
         if a.hip.is_some() {
             channels_used.push((
                 "hip".into(),
-                format!("markers {}", names(&[Role::Shoulder, Role::Hip, Role::Knee])),
+                format!(
+                    "markers {}",
+                    names(&[Role::Shoulder, Role::Hip, Role::Knee])
+                ),
             ));
             if a.hip_reference == HipReference::Vertical {
                 warnings.push("no shoulder marker: \"hip\" is the thigh angle from the vertical, not a pelvis-based hip angle".into());
@@ -665,7 +679,10 @@ pub fn joint_series(rec: &Recording, opts: &AnalysisOptions) -> Result<JointSeri
         if a.ankle.is_some() {
             channels_used.push((
                 "ankle".into(),
-                format!("markers {}", names(&[Role::Knee, Role::Ankle, Role::Heel, Role::Toe])),
+                format!(
+                    "markers {}",
+                    names(&[Role::Knee, Role::Ankle, Role::Heel, Role::Toe])
+                ),
             ));
         }
         marker_angles = Some(a);
@@ -704,7 +721,11 @@ pub fn joint_series(rec: &Recording, opts: &AnalysisOptions) -> Result<JointSeri
                 Some(c) => (
                     rec.require(
                         &c.column,
-                        &format!("{} {}", joint.name(), if moment { "moment" } else { "angle" }),
+                        &format!(
+                            "{} {}",
+                            joint.name(),
+                            if moment { "moment" } else { "angle" }
+                        ),
                     )?,
                     c.unit.as_deref(),
                     c.negate,
@@ -759,7 +780,10 @@ pub fn joint_series(rec: &Recording, opts: &AnalysisOptions) -> Result<JointSeri
 /// find heel strikes, or fewer than `min_strides` strides passing every check.
 pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, GaitError> {
     if opts.n_points < 2 {
-        return Err(GaitError::option("points", "a normalised stride needs at least 2 points"));
+        return Err(GaitError::option(
+            "points",
+            "a normalised stride needs at least 2 points",
+        ));
     }
     let side = opts.side;
     let dt = 1.0 / rec.rate_hz;
@@ -786,7 +810,10 @@ pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, G
     // 3. Signals with derivatives.
     let mut signals: Vec<Signal> = Vec::new();
     let deg = 180.0 / std::f64::consts::PI;
-    for (ji, joint) in [Joint::Knee, Joint::Hip, Joint::Ankle].into_iter().enumerate() {
+    for (ji, joint) in [Joint::Knee, Joint::Hip, Joint::Ankle]
+        .into_iter()
+        .enumerate()
+    {
         let idx = match joint {
             Joint::Hip => 0,
             Joint::Knee => 1,
@@ -823,7 +850,10 @@ pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, G
     // 4. Events.
     let method = match &opts.heel_strike {
         Some(m) => m.clone(),
-        None if !events::stored_events(&rec.events, side).heel_strikes.is_empty() => {
+        None if !events::stored_events(&rec.events, side)
+            .heel_strikes
+            .is_empty() =>
+        {
             HeelStrikeSpec::Stored
         }
         None => {
@@ -861,7 +891,9 @@ pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, G
                     "kinematic detection needs --markers with heel, toe and hip (or pelvis) markers",
                 )
             })?;
-            let m = tracks.as_ref().expect("tracks exist when markers are given");
+            let m = tracks
+                .as_ref()
+                .expect("tracks exist when markers are given");
             let (heel, toe) = match (m.get(Role::Heel), m.get(Role::Toe)) {
                 (Some(h), Some(t)) => (h, t),
                 _ => {
@@ -875,7 +907,9 @@ pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, G
                 Some(p) => p.x.clone(),
                 None => {
                     // Mean of both hip markers when the other side's is in the file.
-                    let hip = m.get(Role::Hip).expect("joint_angles checked the hip marker");
+                    let hip = m
+                        .get(Role::Hip)
+                        .expect("joint_angles checked the hip marker");
                     let other = spec
                         .resolve(rec, side.other(), rec.vertical_axis)
                         .ok()
@@ -955,10 +989,12 @@ pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, G
             )));
             continue;
         }
-        if let Some(s) = signals
-            .iter()
-            .find(|s| rec.time_s[r.clone()].iter().zip(&s.values[r.clone()]).any(|(_, v)| !v.is_finite()))
-        {
+        if let Some(s) = signals.iter().find(|s| {
+            rec.time_s[r.clone()]
+                .iter()
+                .zip(&s.values[r.clone()])
+                .any(|(_, v)| !v.is_finite())
+        }) {
             excluded.push(exclude(format!("{} missing within the stride", s.what)));
             continue;
         }
@@ -1076,7 +1112,9 @@ pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, G
 
     // Design targets (SI).
     let kc = curves.get("knee").expect("the knee curve always exists");
-    let ks = curves.get("knee_speed").expect("the knee speed curve always exists");
+    let ks = curves
+        .get("knee_speed")
+        .expect("the knee speed curve always exists");
     let rad = |v: &[f64]| v.iter().map(|x| x / deg).collect::<Vec<_>>();
     let rad_sd = |v: &[Option<f64>]| {
         v.iter()
@@ -1247,16 +1285,26 @@ impl GaitSummary {
 /// # Errors
 /// [`GaitError::Option`] if the table has several groups, none called `Free`, and none is
 /// named.
-pub fn normative_group(table: &NormativeTable, columns: &[ColumnSpec]) -> Result<String, GaitError> {
+pub fn normative_group(
+    table: &NormativeTable,
+    columns: &[ColumnSpec],
+) -> Result<String, GaitError> {
     if let Some(c) = columns
         .iter()
         .find(|c| c.role == ColumnRole::Angle(Joint::Knee))
     {
-        let name = c.column.trim_end_matches("_mean").trim_end_matches("_mean_deg");
+        let name = c
+            .column
+            .trim_end_matches("_mean")
+            .trim_end_matches("_mean_deg");
         let group = name
             .strip_suffix("_knee")
             .or_else(|| name.strip_suffix("_Knee"))
-            .unwrap_or(if name.eq_ignore_ascii_case("knee") { "" } else { name });
+            .unwrap_or(if name.eq_ignore_ascii_case("knee") {
+                ""
+            } else {
+                name
+            });
         if table.curve(group, Joint::Knee).is_none() {
             return Err(GaitError::option(
                 "--column",

@@ -317,6 +317,7 @@ impl Figure {
         let mut chart = ChartBuilder::on(root)
             .caption(&self.title, ("sans-serif", 22))
             .margin(14)
+            .margin_right(30)
             .x_label_area_size(48)
             .y_label_area_size(72)
             .build_cartesian_2d(x0..x1, y0..y1)
@@ -592,20 +593,28 @@ mod tests {
     #[test]
     fn colours_and_stacks() {
         let x: Vec<f64> = (0..=10).map(f64::from).collect();
-        let a = Figure::new("a", "(a)", Axis::new("gait cycle", "%"), Axis::new("v", "deg/s"))
-            .with_band_in(
-                Band {
-                    name: "SD".into(),
-                    x: x.clone(),
-                    lo: vec![-1.0; 11],
-                    hi: vec![1.0; 11],
-                },
-                (0, 0, 0),
-            )
-            .with_series_in(Series::line("mean", x.clone(), vec![0.0; 11]), (200, 0, 0));
+        let a = Figure::new(
+            "a",
+            "(a)",
+            Axis::new("gait cycle", "%"),
+            Axis::new("v", "deg/s"),
+        )
+        .with_band_in(
+            Band {
+                name: "SD".into(),
+                x: x.clone(),
+                lo: vec![-1.0; 11],
+                hi: vec![1.0; 11],
+            },
+            (0, 0, 0),
+        )
+        .with_series_in(Series::line("mean", x.clone(), vec![0.0; 11]), (200, 0, 0));
         assert_eq!(a.colors.series, vec![Some((200, 0, 0))]);
         let svg = a.svg().unwrap();
-        assert!(svg.contains("#C80000") || svg.contains("#c80000"), "series colour missing");
+        assert!(
+            svg.contains("#C80000") || svg.contains("#c80000"),
+            "series colour missing"
+        );
         let s = Stack::new("s", vec![a.clone(), a]);
         let svg = s.svg().unwrap();
         assert_eq!(svg.matches("gait cycle [%]").count(), 2);

@@ -76,7 +76,10 @@ struct Param {
 
 impl Param {
     fn ints(&self, b: &Bytes<'_>) -> Vec<i64> {
-        let rd = Bytes { b: &self.data, p: b.p };
+        let rd = Bytes {
+            b: &self.data,
+            p: b.p,
+        };
         match self.kind {
             1 => self.data.iter().map(|&v| i64::from(v)).collect(),
             2 => (0..self.data.len() / 2)
@@ -89,7 +92,10 @@ impl Param {
         }
     }
     fn floats(&self, b: &Bytes<'_>) -> Vec<f64> {
-        let rd = Bytes { b: &self.data, p: b.p };
+        let rd = Bytes {
+            b: &self.data,
+            p: b.p,
+        };
         match self.kind {
             4 => (0..self.data.len() / 4)
                 .filter_map(|k| rd.f32(4 * k).map(f64::from))
@@ -135,7 +141,10 @@ pub fn read(bytes: &[u8], name: &str) -> Result<Recording, GaitError> {
     if bytes.len() < 512 {
         return Err(err(
             "header",
-            format!("{} bytes; a C3D file has at least one 512-byte header block", bytes.len()),
+            format!(
+                "{} bytes; a C3D file has at least one 512-byte header block",
+                bytes.len()
+            ),
         ));
     }
     if bytes[1] != 0x50 {
@@ -188,7 +197,10 @@ pub fn read(bytes: &[u8], name: &str) -> Result<Recording, GaitError> {
     if bytes.len() < dstart {
         return Err(err(
             "data section",
-            format!("starts at byte {dstart}, beyond the end of the file ({} bytes; truncated?)", bytes.len()),
+            format!(
+                "starts at byte {dstart}, beyond the end of the file ({} bytes; truncated?)",
+                bytes.len()
+            ),
         ));
     }
     let params = parse_params(&b, pstart + 4, dstart.min(bytes.len()))
@@ -208,7 +220,10 @@ pub fn read(bytes: &[u8], name: &str) -> Result<Recording, GaitError> {
     let scale = scale.abs();
     let rate = float("POINT", "RATE").unwrap_or(f64::from(header_rate));
     if !(rate.is_finite() && rate > 0.0) {
-        return Err(err("parameters", format!("point rate {rate} Hz is not positive")));
+        return Err(err(
+            "parameters",
+            format!("point rate {rate} Hz is not positive"),
+        ));
     }
     let n_analog = int("ANALOG", "USED").map_or(0, |v| v.max(0) as usize);
     let analog_rate = float("ANALOG", "RATE").unwrap_or(rate);
@@ -218,21 +233,31 @@ pub fn read(bytes: &[u8], name: &str) -> Result<Recording, GaitError> {
         if header_analog_per_frame % n_analog != 0 {
             return Err(err(
                 "header",
-                format!("{header_analog_per_frame} analog samples per frame do not divide among {n_analog} channels"),
+                format!(
+                    "{header_analog_per_frame} analog samples per frame do not divide among {n_analog} channels"
+                ),
             ));
         }
         header_analog_per_frame / n_analog
     } else {
         let r = (analog_rate / rate).round();
         if !(r.is_finite() && (1.0..=1000.0).contains(&r)) {
-            return Err(err("parameters", format!("analog rate {analog_rate} Hz is not a multiple of the point rate {rate} Hz")));
+            return Err(err(
+                "parameters",
+                format!(
+                    "analog rate {analog_rate} Hz is not a multiple of the point rate {rate} Hz"
+                ),
+            ));
         }
         r as usize
     };
     let word = if is_float { 4 } else { 2 };
     let frame_bytes = n_points * 4 * word + n_analog * per_frame * word;
     if frame_bytes == 0 {
-        return Err(err("header", "no points and no analog channels".to_string()));
+        return Err(err(
+            "header",
+            "no points and no analog channels".to_string(),
+        ));
     }
     let header_frames = if last_frame >= first_frame && first_frame > 0 {
         last_frame - first_frame + 1
@@ -251,11 +276,16 @@ pub fn read(bytes: &[u8], name: &str) -> Result<Recording, GaitError> {
     if available < n_frames {
         return Err(err(
             "data section",
-            format!("{available} complete frames of {frame_bytes} bytes, the header says {n_frames} (truncated file?)"),
+            format!(
+                "{available} complete frames of {frame_bytes} bytes, the header says {n_frames} (truncated file?)"
+            ),
         ));
     }
     if n_frames.saturating_mul(3 * n_points + n_analog) > MAX_VALUES {
-        return Err(err("header", format!("{n_frames} frames × {n_points} points is too large")));
+        return Err(err(
+            "header",
+            format!("{n_frames} frames × {n_points} points is too large"),
+        ));
     }
 
     let labels = strings("POINT", "LABELS");
@@ -265,24 +295,40 @@ pub fn read(bytes: &[u8], name: &str) -> Result<Recording, GaitError> {
         .filter(|u| !u.is_empty())
         .unwrap_or_else(|| "mm".to_string());
     let mut pts: Vec<[Vec<f64>; 3]> = (0..n_points)
-        .map(|_| [Vec::with_capacity(n_frames), Vec::with_capacity(n_frames), Vec::with_capacity(n_frames)])
+        .map(|_| {
+            [
+                Vec::with_capacity(n_frames),
+                Vec::with_capacity(n_frames),
+                Vec::with_capacity(n_frames),
+            ]
+        })
         .collect();
     let a_labels = strings("ANALOG", "LABELS");
     let a_units = strings("ANALOG", "UNITS");
-    let a_scales = find("ANALOG", "SCALE").map(|q| q.floats(&b)).unwrap_or_default();
-    let a_offsets = find("ANALOG", "OFFSET").map(|q| q.ints(&b)).unwrap_or_default();
+    let a_scales = find("ANALOG", "SCALE")
+        .map(|q| q.floats(&b))
+        .unwrap_or_default();
+    let a_offsets = find("ANALOG", "OFFSET")
+        .map(|q| q.ints(&b))
+        .unwrap_or_default();
     let gen_scale = float("ANALOG", "GEN_SCALE").unwrap_or(1.0);
-    let mut analog: Vec<Vec<f64>> = (0..n_analog).map(|_| Vec::with_capacity(n_frames)).collect();
+    let mut analog: Vec<Vec<f64>> = (0..n_analog)
+        .map(|_| Vec::with_capacity(n_frames))
+        .collect();
     for f in 0..n_frames {
         let base = dstart + f * frame_bytes;
         for (i, pt) in pts.iter_mut().enumerate() {
             let at = base + i * 4 * word;
             let (xyz, residual) = if is_float {
-                let v: Vec<f64> = (0..4).map(|k| f64::from(b.f32(at + 4 * k).unwrap_or(f32::NAN))).collect();
+                let v: Vec<f64> = (0..4)
+                    .map(|k| f64::from(b.f32(at + 4 * k).unwrap_or(f32::NAN)))
+                    .collect();
                 ([v[0], v[1], v[2]], v[3])
             } else {
                 let v: Vec<f64> = (0..4)
-                    .map(|k| f64::from(b.i16(at + 2 * k).unwrap_or(-1)) * if k < 3 { scale } else { 1.0 })
+                    .map(|k| {
+                        f64::from(b.i16(at + 2 * k).unwrap_or(-1)) * if k < 3 { scale } else { 1.0 }
+                    })
                     .collect();
                 ([v[0], v[1], v[2]], v[3])
             };
@@ -349,24 +395,25 @@ pub fn read(bytes: &[u8], name: &str) -> Result<Recording, GaitError> {
     Ok(rec)
 }
 
-fn read_events<'a>(
-    b: &Bytes<'_>,
-    find: &dyn Fn(&str, &str) -> Option<&'a Param>,
-) -> Vec<Event> {
+fn read_events<'a>(b: &Bytes<'_>, find: &dyn Fn(&str, &str) -> Option<&'a Param>) -> Vec<Event> {
     let Some(times) = find("EVENT", "TIMES").map(|q| q.floats(b)) else {
         return Vec::new();
     };
-    let labels = find("EVENT", "LABELS").map(Param::strings).unwrap_or_default();
-    let contexts = find("EVENT", "CONTEXTS").map(Param::strings).unwrap_or_default();
+    let labels = find("EVENT", "LABELS")
+        .map(Param::strings)
+        .unwrap_or_default();
+    let contexts = find("EVENT", "CONTEXTS")
+        .map(Param::strings)
+        .unwrap_or_default();
     let used = find("EVENT", "USED")
         .and_then(|q| q.ints(b).first().copied())
         .map_or(labels.len(), |v| v.max(0) as usize);
     let mut out = Vec::new();
-    for k in 0..used.min(labels.len()) {
+    for (k, label) in labels.iter().enumerate().take(used) {
         let (Some(&m), Some(&s)) = (times.get(2 * k), times.get(2 * k + 1)) else {
             break;
         };
-        let l = labels[k].to_ascii_lowercase();
+        let l = label.to_ascii_lowercase();
         let kind = if l.contains("strike") || l.contains("contact") {
             EventKind::HeelStrike
         } else if l.contains("off") {
@@ -409,7 +456,9 @@ fn parse_params(b: &Bytes<'_>, start: usize, end: usize) -> Result<Vec<Param>, S
         }
         let name_end = at + 2 + len;
         if name_end + 2 > end {
-            return Err(format!("record at byte {at} runs past the parameter section"));
+            return Err(format!(
+                "record at byte {at} runs past the parameter section"
+            ));
         }
         let pname = latin1(&b.b[at + 2..name_end]);
         let off_at = name_end;
@@ -436,9 +485,15 @@ fn parse_params(b: &Bytes<'_>, start: usize, end: usize) -> Result<Vec<Param>, S
                 .iter()
                 .try_fold(elem, |acc, &d| acc.checked_mul(d))
                 .filter(|&n| q.checked_add(n).is_some_and(|e| e <= end))
-                .ok_or_else(|| format!("parameter {pname}: its data runs past the parameter section (truncated?)"))?;
+                .ok_or_else(|| {
+                    format!(
+                        "parameter {pname}: its data runs past the parameter section (truncated?)"
+                    )
+                })?;
             if q + n > end {
-                return Err(format!("parameter {pname}: its data runs past the parameter section (truncated?)"));
+                return Err(format!(
+                    "parameter {pname}: its data runs past the parameter section (truncated?)"
+                ));
             }
             let data = b.b[q..q + n].to_vec();
             raw.push((
@@ -474,11 +529,26 @@ mod tests {
     #[test]
     fn short_or_foreign_bytes_are_errors() {
         assert!(read(&[], "x.c3d").is_err());
-        assert!(read(&[0u8; 600], "x.c3d").unwrap_err().to_string().contains("0x50"));
+        assert!(
+            read(&[0u8; 600], "x.c3d")
+                .unwrap_err()
+                .to_string()
+                .contains("0x50")
+        );
         let mut h = vec![0u8; 1024];
         h[1] = 0x50;
-        assert!(read(&h, "x.c3d").unwrap_err().to_string().contains("block 0"));
+        assert!(
+            read(&h, "x.c3d")
+                .unwrap_err()
+                .to_string()
+                .contains("block 0")
+        );
         h[0] = 2;
-        assert!(read(&h, "x.c3d").unwrap_err().to_string().contains("processor"));
+        assert!(
+            read(&h, "x.c3d")
+                .unwrap_err()
+                .to_string()
+                .contains("processor")
+        );
     }
 }

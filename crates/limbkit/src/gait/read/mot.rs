@@ -94,7 +94,11 @@ pub fn read(bytes: &[u8], name: &str, opts: &ReadOptions) -> Result<Recording, G
         rows += 1;
     }
     if label_line.is_none() || rows == 0 {
-        return Err(perr(name, "data", "no column labels or no data rows after 'endheader'"));
+        return Err(perr(
+            name,
+            "data",
+            "no column labels or no data rows after 'endheader'",
+        ));
     }
     if let Some(n) = n_rows {
         if rows < n {

@@ -98,7 +98,9 @@ pub fn from_table(t: Table, name: &str) -> Result<NormativeTable, GaitError> {
         ));
     }
     let pct = t.columns[0].clone();
-    let ok = pct.iter().all(|p| p.is_finite() && (0.0..=100.0).contains(p))
+    let ok = pct
+        .iter()
+        .all(|p| p.is_finite() && (0.0..=100.0).contains(p))
         && pct.windows(2).all(|w| w[1] > w[0]);
     if !ok {
         return Err(perr(
@@ -115,11 +117,15 @@ pub fn from_table(t: Table, name: &str) -> Result<NormativeTable, GaitError> {
         };
         let (group, joint) = joint_of(cname);
         let factor = match (&unit, joint) {
-            (Some(u), Some(_)) => SignalKind::Angle.factor(u).map_err(|reason| GaitError::Unit {
-                source_name: name.to_string(),
-                column: label.clone(),
-                reason,
-            })?,
+            (Some(u), Some(_)) => {
+                SignalKind::Angle
+                    .factor(u)
+                    .map_err(|reason| GaitError::Unit {
+                        source_name: name.to_string(),
+                        column: label.clone(),
+                        reason,
+                    })?
+            }
             (Some(u), None) => crate::units::dimension_of(u).map_or(1.0, |d| d.1),
             (None, _) => 1.0,
         };

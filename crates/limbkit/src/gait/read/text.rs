@@ -32,7 +32,7 @@ pub enum Delimiter {
 }
 
 impl Delimiter {
-    fn split<'a>(self, line: &'a str) -> Vec<&'a str> {
+    fn split(self, line: &str) -> Vec<&str> {
         match self {
             Delimiter::Comma => line.split(',').map(str::trim).collect(),
             Delimiter::Tab => line.split('\t').map(str::trim).collect(),
@@ -65,7 +65,11 @@ pub struct Table {
     pub comments: Vec<String>,
 }
 
-pub(crate) fn perr(name: &str, location: impl Into<String>, reason: impl Into<String>) -> GaitError {
+pub(crate) fn perr(
+    name: &str,
+    location: impl Into<String>,
+    reason: impl Into<String>,
+) -> GaitError {
     GaitError::Parse {
         source_name: name.to_string(),
         location: location.into(),
@@ -80,7 +84,11 @@ pub(crate) fn perr(name: &str, location: impl Into<String>, reason: impl Into<St
 pub fn utf8<'a>(bytes: &'a [u8], name: &str) -> Result<&'a str, GaitError> {
     let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
     std::str::from_utf8(bytes).map_err(|e| {
-        let line = bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count() + 1;
+        let line = bytes[..e.valid_up_to()]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count()
+            + 1;
         perr(
             name,
             format!("line {line}"),
@@ -149,7 +157,11 @@ pub fn parse_table(
             // with as many fields precedes it (then the odd cell is reported as corrupt).
             let n_num = fields.iter().filter(|f| cell(f).is_ok()).count();
             let comment_fits = comments.last().is_some_and(|(_, c)| {
-                delimiter.unwrap_or_else(|| Delimiter::detect(c)).split(c).len() == fields.len()
+                delimiter
+                    .unwrap_or_else(|| Delimiter::detect(c))
+                    .split(c)
+                    .len()
+                    == fields.len()
             });
             let numeric = n_num == fields.len() || (comment_fits && 2 * n_num > fields.len());
             if numeric {
@@ -194,11 +206,7 @@ pub fn parse_table(
                     "{} fields, the header (line {hl}) has {}{}",
                     fields.len(),
                     labels.len(),
-                    if truncated {
-                        " (truncated file?)"
-                    } else {
-                        ""
-                    }
+                    if truncated { " (truncated file?)" } else { "" }
                 ),
             ));
         }
@@ -249,7 +257,14 @@ pub fn parse_table(
 }
 
 /// Names accepted as the time column when `--time-column` is not given.
-const TIME_NAMES: [&str; 6] = ["time", "timestamp", "t", "times", "frame time", "time_stamp"];
+const TIME_NAMES: [&str; 6] = [
+    "time",
+    "timestamp",
+    "t",
+    "times",
+    "frame time",
+    "time_stamp",
+];
 
 /// Turns a table into a [`Recording`], taking the time column from `opts` or by name.
 ///
@@ -262,20 +277,14 @@ pub fn to_recording(
     opts: &ReadOptions,
     events: Vec<Event>,
 ) -> Result<Recording, GaitError> {
-    let split: Vec<(String, Option<String>)> =
-        table.labels.iter().map(|l| split_unit(l)).collect();
+    let split: Vec<(String, Option<String>)> = table.labels.iter().map(|l| split_unit(l)).collect();
     let idx = match &opts.time_column {
         Some(tc) => table
             .labels
             .iter()
             .position(|l| l == tc)
             .or_else(|| split.iter().position(|(n, _)| n == tc))
-            .or_else(|| {
-                table
-                    .labels
-                    .iter()
-                    .position(|l| l.eq_ignore_ascii_case(tc))
-            }),
+            .or_else(|| table.labels.iter().position(|l| l.eq_ignore_ascii_case(tc))),
         None => split
             .iter()
             .position(|(n, _)| TIME_NAMES.contains(&n.to_ascii_lowercase().as_str())),
