@@ -117,8 +117,8 @@ impl LabAxis {
 /// * `unit=UNIT`: unit of coordinates whose column names carry none (default: SI metres,
 ///   checked for plausibility).
 /// * `forward=AXIS`, `up=AXIS`: the lab axes (`x`, `y`, `z`, optionally `-x` …) of walking
-///   direction and vertical. Default `forward=x, up=y` (text files; C3D files are read with
-///   `up` from their `POINT:Y_SCREEN` if given, else `z`).
+///   direction and vertical. Default `forward=x` and `up=y` for text files, `up=z` for C3D
+///   files ([`Recording::vertical_axis`]).
 ///
 /// A marker M's coordinate along axis `a` is the column named (ASCII case ignored, unit suffix
 /// removed) `M.PosA`, `M.a`, `M_a` or `Ma`, e.g. `RHEE.PosX`, `right_heel_x_mm`, `LHEE_x`.
@@ -305,7 +305,7 @@ impl MarkerSpec {
 
     /// Reads the coordinates of every role of the spec for `side` from `rec`, in m.
     /// `default_up` is the lab axis index that is vertical unless the spec says (1 for text,
-    /// from `POINT:Y_SCREEN` or 2 for C3D).
+    /// 2 for C3D).
     ///
     /// # Errors
     /// [`GaitError::MissingColumn`] naming the marker and the column names tried;

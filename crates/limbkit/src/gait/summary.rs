@@ -268,6 +268,8 @@ impl MomentDemand {
 /// A curve over one gait cycle, periodic in phase, with its cycle time.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PeriodicCurve {
+    /// SI unit of `values` and `sd` (`rad`, `rad/s`).
+    pub unit: &'static str,
     /// Gait-cycle percentages, 0 … 100, increasing.
     pub pct: Vec<f64>,
     /// Values (SI) at each percentage.
@@ -393,12 +395,14 @@ impl DesignTargets {
             }
         }
         let knee = PeriodicCurve {
+            unit: "rad",
             pct: table.pct.clone(),
             values: c.mean.clone(),
             sd: c.sd.clone(),
             cycle_time_s,
         };
         let knee_speed = cycle_time_s.map(|t| PeriodicCurve {
+            unit: "rad/s",
             pct: table.pct.clone(),
             values: periodic_derivative(&table.pct, &c.mean, t),
             sd: None,
@@ -465,7 +469,9 @@ pub struct GaitSummary {
     pub max_gap_s: f64,
     /// How heel strikes were found.
     pub heel_strike_method: String,
-    /// Where each angle came from (`"knee": "markers RGTRO, RLEK, RLM"`, …).
+    /// Where each angle came from (`"knee": "markers RGTRO, RLEK, RLM"`, …), serialised as an
+    /// object.
+    #[serde(serialize_with = "pairs_as_map")]
     pub channels: Vec<(String, String)>,
     /// What "hip" is measured against, if computed from markers.
     pub hip_reference: Option<HipReference>,
@@ -499,6 +505,14 @@ pub struct GaitSummary {
     pub design_targets: DesignTargets,
     /// Things the user should know (assumptions taken, signals not found).
     pub warnings: Vec<String>,
+}
+
+fn pairs_as_map<S: Serializer>(v: &[(String, String)], s: S) -> Result<S::Ok, S::Error> {
+    let mut m = s.serialize_map(Some(v.len()))?;
+    for (k, x) in v {
+        m.serialize_entry(k, x)?;
+    }
+    m.end()
 }
 
 fn mean_sd(v: &[f64]) -> (f64, Option<f64>) {
@@ -1152,12 +1166,14 @@ pub fn analyze(rec: &Recording, opts: &AnalysisOptions) -> Result<GaitSummary, G
         source: format!("{} ({side} leg, {} strides)", rec.source, strides.len()),
         n_strides: strides.len(),
         knee: PeriodicCurve {
+            unit: "rad",
             pct: curves.pct.clone(),
             values: rad(&kc.mean),
             sd: rad_sd(&kc.sd),
             cycle_time_s: Some(dur_m),
         },
         knee_speed: Some(PeriodicCurve {
+            unit: "rad/s",
             pct: curves.pct.clone(),
             values: rad(&ks.mean),
             sd: rad_sd(&ks.sd),
@@ -1357,6 +1373,7 @@ mod tests {
     #[test]
     fn periodic_curve_interpolates_and_wraps() {
         let c = PeriodicCurve {
+            unit: "rad",
             pct: vec![0.0, 50.0, 100.0],
             values: vec![0.0, 1.0, 0.0],
             sd: None,
