@@ -5,9 +5,11 @@
 //! files are explicit (see [`crate::units`]), unknown keys are rejected (see [`file`]).
 //!
 //! * [`battery`]: battery runtime and steps per charge (seed 001 Section 8, Table 7).
+//! * [`cycloid`]: a cycloidal disc: validation, loads, efficiency, CAD (seed 000 Table 4).
 //! * [`reproduce`]: runs every built-in paper study and compares with the printed values.
 
 pub mod battery;
+pub mod cycloid;
 pub mod file;
 pub mod reproduce;
 
