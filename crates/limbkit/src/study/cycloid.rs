@@ -807,12 +807,12 @@ pub fn cycloid_rows() -> Result<Vec<Row>, Error> {
         ),
         Row::compare(
             "seed000.table4.ratio",
-            "reduction ratio i = n/(N − n), ring pins fixed, output through the disc pins",
+            "reduction ratio i = n/(N − n), ring fixed",
             12.0,
             -t4.disc.ratio_ring_fixed,
             "",
             Tolerance::Abs(1e-9),
-            "limbkit's signed ratio is −12 (the output turns against the input)",
+            "ring pins fixed, output through the disc pins; limbkit's signed ratio is −12 (output reversed)",
         ),
         Row::compare(
             "seed000.abstract.ratio",
@@ -825,44 +825,21 @@ pub fn cycloid_rows() -> Result<Vec<Row>, Error> {
         ),
     ];
     let vo = &ok.validation;
-    let fix_note = |what: &str| {
-        format!(
-            "not in the paper: {what} of limbkit's suggested fix for Table 4 (e = {}, same n, D, ε), which validates as {} (ERRATA.md item 4 gives K1 = 0.667, ρ_min = 6.99 mm, d_h = 9.15 mm)",
+    rows.push(Row::compare(
+        "seed000.table4.eccentricity",
+        "eccentricity of a valid disc with Table 4's n, D and ε",
+        4.0,
+        e_fixed_m * 1e3,
+        "mm",
+        Tolerance::Abs(0.005),
+        &format!(
+            "Table 4's e = 4 mm is invalid; limbkit's suggested e = {} gives K1 = {}, ρ_min = {} mm, d_h = 2(e + ε) = {} mm and validates as {} (ERRATA.md item 4: e = 1.0–1.5 mm)",
             fmt_mm(e_fixed_m),
+            fmt_num(vo.k1, 4),
+            fmt_num(vo.rho_min_mm, 4),
+            fmt_num(ok.disc.output_hole_diameter_mm, 4),
             if vo.valid { "valid" } else { "INVALID" }
-        )
-    };
-    rows.push(Row::not_reproducible(
-        "seed000.table4.fix.eccentricity",
-        "suggested eccentricity for the same ratio",
-        None,
-        Some(e_fixed_m * 1e3),
-        "mm",
-        &fix_note("the eccentricity"),
-    ));
-    rows.push(Row::not_reproducible(
-        "seed000.table4.fix.k1",
-        "K1 of the suggested disc",
-        None,
-        Some(vo.k1),
-        "",
-        &fix_note("K1"),
-    ));
-    rows.push(Row::not_reproducible(
-        "seed000.table4.fix.rho_min",
-        "ρ_min of the suggested disc",
-        None,
-        Some(vo.rho_min_mm),
-        "mm",
-        &fix_note("ρ_min"),
-    ));
-    rows.push(Row::not_reproducible(
-        "seed000.table4.fix.hole_diameter",
-        "d_h of the suggested disc",
-        None,
-        Some(ok.disc.output_hole_diameter_mm),
-        "mm",
-        &fix_note("d_h = 2(e + ε)"),
+        ),
     ));
     Ok(rows)
 }
@@ -941,11 +918,14 @@ mod tests {
         assert_eq!(get("seed000.table4.base_circle").status, Status::Match);
         assert_eq!(get("seed000.table4.ratio").status, Status::Match);
         assert_eq!(get("seed000.abstract.ratio").status, Status::Differs);
-        let e = get("seed000.table4.fix.eccentricity");
-        assert_eq!(e.limbkit, Some(1.4));
-        assert!(e.paper.is_none());
-        assert!((get("seed000.table4.fix.k1").limbkit.unwrap() - 2.0 / 3.0).abs() < 1e-12);
-        assert!((get("seed000.table4.fix.hole_diameter").limbkit.unwrap() - 9.15).abs() < 1e-9);
+        let e = get("seed000.table4.eccentricity");
+        assert_eq!(e.status, Status::Differs);
+        assert!((e.limbkit.unwrap() - 1.4).abs() < 1e-12);
+        // ERRATA item 4's numbers for e = 1.4 mm: K1 = 0.667, ρ_min = 6.99 mm, d_h = 9.15 mm.
+        assert!(e.note.contains("K1 = 0.6667") && e.note.contains("ρ_min = 6.992 mm"));
+        assert!(
+            e.note.contains("d_h = 2(e + ε) = 9.15 mm") && e.note.contains("validates as valid")
+        );
     }
 
     #[test]

@@ -25,7 +25,7 @@ pub fn default_export_points(lobes: u32) -> usize {
     240 * lobes as usize
 }
 
-/// Segments of each hole and the bore in the DXF-free exports (STL).
+/// Segments of each hole and of the bore in the STL (the DXF has true circles).
 pub const HOLE_SEGMENTS: usize = 96;
 
 fn mm_pts(disc: &CycloidDisc, points: usize) -> Vec<[f64; 2]> {

@@ -54,7 +54,7 @@ pub enum CycloidError {
     },
     /// The design has error findings and export was not forced.
     #[error(
-        "the design is invalid ({summary}); it is not exported: change the parameters as the findings suggest, or force the export to get files marked INVALID"
+        "the design is invalid ({summary}); it is not exported: change the parameters as the findings suggest, or pass --force to export them marked INVALID"
     )]
     InvalidDesign {
         /// The error findings' codes, comma-separated.

@@ -1,0 +1,303 @@
+//! `limbkit cycloid design`: a cycloidal disc from flags and/or a study file, validated, with
+//! loads, efficiency and CAD exports.
+
+use std::path::PathBuf;
+
+use clap::{Args, Subcommand, ValueEnum};
+use limbkit::mechanism::cycloid::{Configuration, EfficiencyModel};
+use limbkit::study::StudySource;
+use limbkit::study::cycloid::{self, CycloidStudy, LoadSection, MaterialSpec};
+use limbkit::units::{Dimension, Length, Torque, parse_quantity};
+
+use crate::cli::{CliError, Format, OutputArgs, print_table, study_source};
+
+/// Arguments of `limbkit cycloid`.
+#[derive(Debug, Args)]
+pub(crate) struct CycloidArgs {
+    #[command(subcommand)]
+    pub command: CycloidCommand,
+}
+
+/// The `cycloid` subcommands.
+#[derive(Debug, Subcommand)]
+pub(crate) enum CycloidCommand {
+    /// Design and validate a cycloidal disc; export drawing (SVG/PNG), DXF, STL and CSV.
+    #[command(
+        after_help = "Without a study file and flags the paper's Table 4 disc runs (it is invalid: K1 = 1.905, undercut). Flags override the study file's [disc] (or the built-in one).\nDefaults: thickness 6 mm, 8 output pins of the ring pin radius, no hole clearance, bore 0.3 D, output hole circle centred between bore and profile root, minimum web 2 mm, ring-fixed.\nWith --out, an invalid design is refused unless --force, which then exports it marked INVALID (and replaces a non-empty DIR).\nExample: limbkit cycloid design --lobes 12 --pin-circle-diameter 54.6mm --eccentricity 1.4mm --pin-radius 3.175mm --out disc/"
+    )]
+    Design(Box<DesignArgs>),
+}
+
+/// Which member is held.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub(crate) enum ConfigArg {
+    /// Ring pins fixed, output through the disc pins: ratio −n (the paper's).
+    RingFixed,
+    /// Output-pin carrier fixed, output through the ring: ratio N.
+    CarrierFixed,
+}
+
+/// Arguments of `limbkit cycloid design`.
+#[derive(Debug, Args)]
+pub(crate) struct DesignArgs {
+    /// Study file (TOML). Without it, the built-in seed 000 Table 4 case.
+    pub study: Option<PathBuf>,
+    /// Print the built-in study file (Table 4) and exit.
+    #[arg(long)]
+    pub print_default: bool,
+    /// Number of lobes n (the ring has n + 1 pins).
+    #[arg(long, allow_hyphen_values = true)]
+    pub lobes: Option<i64>,
+    /// Pin-circle diameter D, e.g. 54.6mm.
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub pin_circle_diameter: Option<String>,
+    /// Eccentricity e, e.g. 1.4mm.
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub eccentricity: Option<String>,
+    /// Ring pin (roller) radius ε, e.g. 3.175mm.
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub pin_radius: Option<String>,
+    /// Disc thickness (default 6 mm).
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub thickness: Option<String>,
+    /// Number of output pins / holes (default 8; 0 for none).
+    #[arg(long, value_name = "COUNT")]
+    pub output_pins: Option<u32>,
+    /// Output pin radius (default: the ring pin radius).
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub output_pin_radius: Option<String>,
+    /// Diametral clearance added to the output holes (default 0).
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub output_hole_clearance: Option<String>,
+    /// Diameter of the output hole circle (default: centred in the web).
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub output_hole_circle_diameter: Option<String>,
+    /// Centre bore diameter (default 0.3 D; 0 for none).
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub bore_diameter: Option<String>,
+    /// Minimum material web (default 2 mm).
+    #[arg(long, value_name = "LENGTH", allow_hyphen_values = true)]
+    pub min_web: Option<String>,
+    /// Which member is held (default ring-fixed).
+    #[arg(long, value_enum)]
+    pub configuration: Option<ConfigArg>,
+    /// Output torque for pin forces and Hertz stress, e.g. "9.84 N m".
+    #[arg(long, value_name = "TORQUE", allow_hyphen_values = true)]
+    pub output_torque: Option<String>,
+    /// Ring pin material: steel, aluminium, onyx.
+    #[arg(long, value_name = "NAME")]
+    pub pin_material: Option<String>,
+    /// Disc material: steel, aluminium, onyx.
+    #[arg(long, value_name = "NAME")]
+    pub disc_material: Option<String>,
+    /// Efficiency model: 0.89 / constant:0.89, basic-mesh:0.99 or pin-friction:0.05.
+    #[arg(long, value_name = "MODEL")]
+    pub efficiency: Option<String>,
+    /// Include K profile points [phi_rad, x_mm, y_mm] in the JSON.
+    #[arg(long, value_name = "K")]
+    pub points: Option<usize>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+fn length(flag: &str, text: &str) -> Result<Length, CliError> {
+    parse_quantity(text, Dimension::Length)
+        .map(Length::from_si)
+        .map_err(|source| {
+            limbkit::Error::Unit {
+                field: flag.to_string(),
+                source,
+            }
+            .into()
+        })
+}
+
+/// Applies the flags to `study`; returns the overrides as `--flag value` text.
+fn apply(args: &DesignArgs, study: &mut CycloidStudy) -> Result<Vec<String>, CliError> {
+    let mut said = Vec::new();
+    let d = &mut study.disc;
+    if let Some(n) = args.lobes {
+        d.lobes = u32::try_from(n).ok().filter(|&n| n >= 2).ok_or_else(|| {
+            CliError::Input(format!(
+                "invalid --lobes {n}: a cycloidal disc needs at least 2 lobes"
+            ))
+        })?;
+        said.push(format!("--lobes {n}"));
+    }
+    let mut set = |flag: &str, v: &Option<String>, slot: &mut Length| -> Result<(), CliError> {
+        if let Some(t) = v {
+            *slot = length(flag, t)?;
+            said.push(format!("{flag} {t}"));
+        }
+        Ok(())
+    };
+    set(
+        "--pin-circle-diameter",
+        &args.pin_circle_diameter,
+        &mut d.pin_circle_diameter,
+    )?;
+    set("--eccentricity", &args.eccentricity, &mut d.eccentricity)?;
+    set("--pin-radius", &args.pin_radius, &mut d.pin_radius)?;
+    let opt = |flag: &str,
+               v: &Option<String>,
+               slot: &mut Option<Length>,
+               said: &mut Vec<String>|
+     -> Result<(), CliError> {
+        if let Some(t) = v {
+            *slot = Some(length(flag, t)?);
+            said.push(format!("{flag} {t}"));
+        }
+        Ok(())
+    };
+    opt("--thickness", &args.thickness, &mut d.thickness, &mut said)?;
+    opt(
+        "--output-pin-radius",
+        &args.output_pin_radius,
+        &mut d.output_pin_radius,
+        &mut said,
+    )?;
+    opt(
+        "--output-hole-clearance",
+        &args.output_hole_clearance,
+        &mut d.output_hole_clearance,
+        &mut said,
+    )?;
+    opt(
+        "--output-hole-circle-diameter",
+        &args.output_hole_circle_diameter,
+        &mut d.output_hole_circle_diameter,
+        &mut said,
+    )?;
+    opt(
+        "--bore-diameter",
+        &args.bore_diameter,
+        &mut d.bore_diameter,
+        &mut said,
+    )?;
+    opt("--min-web", &args.min_web, &mut d.min_web, &mut said)?;
+    if let Some(m) = args.output_pins {
+        d.output_pins = Some(m);
+        said.push(format!("--output-pins {m}"));
+    }
+    if let Some(c) = args.configuration {
+        d.configuration = Some(match c {
+            ConfigArg::RingFixed => Configuration::RingFixed,
+            ConfigArg::CarrierFixed => Configuration::CarrierFixed,
+        });
+        said.push(format!(
+            "--configuration {}",
+            d.configuration.map_or("", |c| c.name())
+        ));
+    }
+    if let Some(t) = &args.output_torque {
+        let torque = parse_quantity(t, Dimension::Torque).map_err(|source| {
+            CliError::from(limbkit::Error::Unit {
+                field: "--output-torque".into(),
+                source,
+            })
+        })?;
+        match &mut study.load {
+            Some(l) => l.output_torque = Torque::from_si(torque),
+            None => {
+                study.load = Some(LoadSection {
+                    output_torque: Torque::from_si(torque),
+                    discs: 2,
+                    crank_angle: None,
+                    pin_material: MaterialSpec::Preset("steel".into()),
+                    disc_material: MaterialSpec::Preset("steel".into()),
+                })
+            }
+        }
+        said.push(format!("--output-torque {t}"));
+    }
+    for (flag, v, pin) in [
+        ("--pin-material", &args.pin_material, true),
+        ("--disc-material", &args.disc_material, false),
+    ] {
+        if let Some(name) = v {
+            let l = study.load.as_mut().ok_or_else(|| {
+                CliError::Input(format!(
+                    "{flag} needs a load case: give --output-torque or a [load] section"
+                ))
+            })?;
+            let spec = MaterialSpec::Preset(name.clone());
+            if pin {
+                l.pin_material = spec;
+            } else {
+                l.disc_material = spec;
+            }
+            said.push(format!("{flag} {name}"));
+        }
+    }
+    if let Some(e) = &args.efficiency {
+        let m: EfficiencyModel = e
+            .parse()
+            .map_err(|msg| CliError::Input(format!("invalid --efficiency: {msg}")))?;
+        study.efficiency = Some(m);
+        said.push(format!("--efficiency {e}"));
+    }
+    Ok(said)
+}
+
+pub(crate) fn run(args: &CycloidArgs) -> Result<(), CliError> {
+    match &args.command {
+        CycloidCommand::Design(a) => design(a),
+    }
+}
+
+fn design(args: &DesignArgs) -> Result<(), CliError> {
+    if args.print_default {
+        print!("{}", cycloid::DEFAULT_STUDY);
+        return Ok(());
+    }
+    if let Some(k) = args.points {
+        if k < 3 {
+            return Err(CliError::Input(format!(
+                "invalid --points {k}: give at least 3 profile points"
+            )));
+        }
+    }
+    let src = study_source(args.study.as_deref(), "cycloid", cycloid::DEFAULT_STUDY)?;
+    let mut study = cycloid::load(&src)?;
+    let said = apply(args, &mut study)?;
+    args.output.precheck()?;
+    let out = cycloid::run(&study)?;
+    match args.output.format {
+        Format::Json => args.output.print_json(&out.design_json(args.points))?,
+        Format::Table => {
+            let v = &out.validation;
+            println!(
+                "cycloid disc n = {}, D = {} mm, e = {} mm, ε = {} mm: {}",
+                out.disc.lobes,
+                out.disc.pin_circle_diameter_mm,
+                out.disc.eccentricity_mm,
+                out.disc.pin_radius_mm,
+                if v.valid { "VALID" } else { "INVALID DESIGN" }
+            );
+            print_table(&out.summary_table());
+            if !v.findings.is_empty() {
+                print_table(&out.findings_table());
+            }
+            if let Some(note) = &out.load_note {
+                println!("load analysis: {note}");
+            }
+        }
+    }
+    if args.output.out.is_some() {
+        let report_src = if said.is_empty() {
+            src.clone()
+        } else {
+            StudySource::new(
+                src.name.clone(),
+                format!(
+                    "{}\n# overridden on the command line: {}\n",
+                    src.text,
+                    said.join(" ")
+                ),
+            )
+        };
+        let files = out.outputs(&report_src, args.output.force)?;
+        args.output.write(&files)?;
+    }
+    Ok(())
+}
