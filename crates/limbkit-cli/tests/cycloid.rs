@@ -97,6 +97,8 @@ fn table4_default_is_invalid_with_reasons_and_suggestions() {
 fn bad_parameters_exit_2_with_a_message() {
     for (flag, value, needle) in [
         ("--lobes", "1", "lobes"),
+        ("--lobes", "100000", "lobes"),
+        ("--points", "2", "points"),
         ("--eccentricity", "0mm", "eccentricity"),
         ("--eccentricity", "-1mm", "eccentricity"),
         ("--pin-radius", "27.3mm", "pin_radius"),

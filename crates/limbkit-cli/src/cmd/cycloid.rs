@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Subcommand, ValueEnum};
+use limbkit::mechanism::cycloid::geometry::MAX_LOBES;
 use limbkit::mechanism::cycloid::{Configuration, EfficiencyModel};
 use limbkit::study::StudySource;
 use limbkit::study::cycloid::{self, CycloidStudy, LoadSection, MaterialSpec};
@@ -117,11 +118,14 @@ fn apply(args: &DesignArgs, study: &mut CycloidStudy) -> Result<Vec<String>, Cli
     let mut said = Vec::new();
     let d = &mut study.disc;
     if let Some(n) = args.lobes {
-        d.lobes = u32::try_from(n).ok().filter(|&n| n >= 2).ok_or_else(|| {
-            CliError::Input(format!(
-                "invalid --lobes {n}: a cycloidal disc needs at least 2 lobes"
-            ))
-        })?;
+        d.lobes = u32::try_from(n)
+            .ok()
+            .filter(|n| (2..=MAX_LOBES).contains(n))
+            .ok_or_else(|| {
+                CliError::Input(format!(
+                    "invalid --lobes {n}: a cycloidal disc needs 2 to {MAX_LOBES} lobes"
+                ))
+            })?;
         said.push(format!("--lobes {n}"));
     }
     let mut set = |flag: &str, v: &Option<String>, slot: &mut Length| -> Result<(), CliError> {
@@ -251,9 +255,9 @@ fn design(args: &DesignArgs) -> Result<(), CliError> {
         return Ok(());
     }
     if let Some(k) = args.points {
-        if k < 3 {
+        if !(3..=1_000_000).contains(&k) {
             return Err(CliError::Input(format!(
-                "invalid --points {k}: give at least 3 profile points"
+                "invalid --points {k}: give 3 to 1000000 profile points"
             )));
         }
     }

@@ -64,6 +64,9 @@ pub struct DiscSpec {
     pub min_web: f64,
 }
 
+/// Most lobes accepted (real cycloid drives have well under 100; the sampled checks use
+/// 400 points per lobe).
+pub const MAX_LOBES: u32 = 500;
 /// Default disc thickness (m).
 pub const DEFAULT_THICKNESS: f64 = 6e-3;
 /// Default number of output pins.
@@ -205,11 +208,11 @@ impl CycloidDisc {
     /// output pin radius or hole circle. Geometric problems of a well-formed design (loops,
     /// undercut, thin webs) are not errors but findings of [`super::validate`].
     pub fn new(spec: &DiscSpec) -> Result<Self, CycloidError> {
-        if spec.lobes < 2 {
+        if !(2..=MAX_LOBES).contains(&spec.lobes) {
             return Err(CycloidError::InvalidParameter {
                 parameter: "lobes",
                 value: spec.lobes.to_string(),
-                reason: "a cycloidal disc needs at least 2 lobes".into(),
+                reason: format!("a cycloidal disc needs 2 to {MAX_LOBES} lobes"),
             });
         }
         let d = spec.pin_circle_diameter;
@@ -567,10 +570,17 @@ mod tests {
     fn bad_parameters_are_errors_naming_the_parameter() {
         let ok = DiscSpec::new(12, mm(54.6), mm(1.4), mm(3.175));
         assert!(CycloidDisc::new(&ok).is_ok());
-        let cases: [(DiscSpec, &str); 7] = [
+        let cases: [(DiscSpec, &str); 8] = [
             (
                 DiscSpec {
                     lobes: 1,
+                    ..ok.clone()
+                },
+                "lobes",
+            ),
+            (
+                DiscSpec {
+                    lobes: MAX_LOBES + 1,
                     ..ok.clone()
                 },
                 "lobes",
