@@ -14,7 +14,7 @@ use limbkit::study::StudySource;
 #[derive(Debug, Parser)]
 #[command(name = "limbkit", version, about = "limbkit: design, simulate and optimise powered prosthetic legs", long_about = None)]
 #[command(
-    after_help = "Not yet built (planned, see ARCHITECTURE.md): optimize, chain, fourbar, cycloid, knee, leg.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
+    after_help = "Not yet built (planned, see ARCHITECTURE.md): optimize, chain, fourbar, knee, leg.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
 )]
 pub(crate) struct Cli {
     /// Hide progress bars.
@@ -33,6 +33,8 @@ pub(crate) enum Command {
     Battery(StudyCommandArgs),
     /// Gait recordings to strides, mean ± SD curves and design targets (seed 000 Figure 6).
     Gait(crate::cmd::gait::GaitArgs),
+    /// Cycloidal disc design, validation and CAD export (seed 000 Eqs 1–3, Table 4).
+    Cycloid(crate::cmd::cycloid::CycloidArgs),
 }
 
 /// Arguments of `limbkit reproduce`.

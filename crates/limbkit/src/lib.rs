@@ -26,6 +26,7 @@
 //! * [`units`]: quantities with units, parsed at the boundary.
 //! * [`actuator`]: battery (and, with the leg study, motors, gears, PID, power).
 //! * [`gait`]: gait recordings → strides, mean ± SD curves, design targets (seed 000 Fig. 6).
+//! * [`mechanism`]: the knee drive's mechanisms: the cycloidal reducer ([`mechanism::cycloid`]).
 //! * [`report`]: plots (SVG/PNG), tables (CSV/HTML), `report.html`, atomic output directories.
 //! * [`study`]: the papers' pipelines with embedded default study files, and `reproduce`.
 //! * [`progress`]: progress reporting for long work.
@@ -33,6 +34,7 @@
 pub mod actuator;
 pub mod error;
 pub mod gait;
+pub mod mechanism;
 pub mod progress;
 pub mod report;
 pub mod study;
