@@ -1,0 +1,131 @@
+//! Particle swarm optimisation for engineering design: mixed continuous/discrete design spaces,
+//! constraints, deterministic parallel evaluation, repeats and an exhaustive oracle.
+//!
+//! Both papers optimise with PSO: seed 001 (Ege & Kucuk 2023) Section 4, Eq 24 and Section 7
+//! choose link masses from 3D-print infill levels (10 particles, 60 generations, χ = 0.76,
+//! c1 = c2 = 2.05, ten repeats); seed 000 (Al Kouzbary et al. 2022) Sections 2 and 3.2 fit the
+//! four-bar link lengths. PSO is due to Kennedy & Eberhart (1995, *Particle swarm optimization*,
+//! Proc. ICNN'95, pp. 1942–1948; and Eberhart & Kennedy 1995, *A new optimizer using particle
+//! swarm theory*, Proc. MHS'95, pp. 39–43, seed 001's reference 32). The constriction form is
+//! Clerc & Kennedy (2002, *The particle swarm — explosion, stability, and convergence in a
+//! multidimensional complex space*, IEEE Trans. Evol. Comput. 6(1), 58–73).
+//!
+//! ## The update rules
+//! Particle i, coordinate d, generation k, with r1, r2 ~ U[0, 1) drawn per coordinate,
+//! p = personal best, l = neighbourhood best (the global best for the `gbest` topology):
+//!
+//! * inertia weight (seed 001 Eq 24): v ← w·v + c1 r1 (p − x) + c2 r2 (l − x);
+//! * constriction (Clerc–Kennedy): v ← χ·[v + c1 r1 (p − x) + c2 r2 (l − x)], with
+//!   χ = 2 / |2 − φ − √(φ² − 4φ)| for φ = c1 + c2 > 4, which is 0.7298 for c1 = c2 = 2.05;
+//!
+//! then x ← x + v and the bound rule ([`pso::BoundHandling`]).
+//!
+//! ## Why χ = 0.76 is only stable in the constriction form (ERRATA, seed 001 PSO)
+//! Seed 001 prints Eq 24 in the inertia form with ω_k, but its parameters (χ = 0.76,
+//! c1 = c2 = 2.05, "as in [32]") are those of the constriction form. The two forms are the same
+//! recurrence with w = χ and effective accelerations χ·c1, χ·c2, so what matters is which
+//! coefficients multiply the random terms. For a stagnant swarm the second moment of the position
+//! converges only inside Poli's order-2 region (Poli 2009, IEEE TEC 13(4), 712–721):
+//! |w| < 1 and c1 + c2 < 24 (1 − w²) / (7 − 5w).
+//!
+//! * Constriction form, χ = 0.76: w = 0.76, c1 + c2 = 0.76 × 4.1 = 3.116, limit
+//!   24 (1 − 0.5776) / (7 − 3.8) = 3.168: **stable**, though close to the edge (Clerc–Kennedy's
+//!   χ = 0.7298 gives 2.992 against 3.347).
+//! * Inertia form, w = 0.76 with c1 = c2 = 2.05 unscaled: c1 + c2 = 4.1 > 3.168: the variance
+//!   **diverges** and the swarm explodes until the bounds stop it; the search is then a random
+//!   walk along the box edges.
+//!
+//! [`pso::stability`] computes both tests; `Pso::ege_kucuk_2023()` therefore uses the
+//! constriction form with χ = 0.76 given explicitly (ERRATA also notes the paper's "10 × 7
+//! elements" for two-element particles is a typo; limbkit uses 10 particles of 2 elements).
+//!
+//! ## What is here
+//! * [`space`]: named design variables: continuous `[lo, hi]`, integer, and *levels* (a finite
+//!   ordered list of labelled choices, each standing for a row of the problem's own table); the
+//!   continuous relaxation and the rounding rule.
+//! * [`problem`]: the [`Problem`] trait (objective and constraints g_k(x) ≤ 0, `Sync`, called
+//!   with a decoded [`Point`] and a constraint buffer, no allocation), Deb's feasibility rules.
+//! * [`pso`]: the settings ([`Pso`], validated by [`PsoBuilder`], named presets) and the run.
+//! * [`outcome`]: [`Outcome`], its [`Status`] and per-generation [`History`].
+//! * [`repeat`]: R independent runs from one master seed; statistics, success rate, convergence
+//!   CSV and plot.
+//! * [`exhaustive`]: brute-force oracle for small discrete spaces (parallel, deterministic).
+//! * [`testfns`]: sphere, Rosenbrock, Rastrigin, Ackley, Griewank, optionally shifted.
+//! * [`engineering`]: pressure vessel, welded beam, tension/compression spring.
+//! * [`bench`]: the `limbkit optimize bench` runs (per-seed results, timing, outputs).
+//!
+//! ## Determinism
+//! Every random number is drawn sequentially, in one fixed order, from a ChaCha8 generator
+//! seeded with the run's seed (initial positions, then initial velocities, particle by particle,
+//! 53-bit uniforms; then per generation one block of 32-bit r1, r2 per particle and coordinate,
+//! then any re-initialisation draws in particle/coordinate order). The swarm is evaluated as a pure function (in parallel with rayon or not, see
+//! [`pso::Parallelism`]) and every reduction (personal, neighbourhood and global bests) runs
+//! serially in particle order with the lowest index winning ties. The same seed therefore gives
+//! bit-identical results with one thread or many.
+
+pub mod bench;
+pub mod engineering;
+pub mod exhaustive;
+pub mod outcome;
+pub mod problem;
+pub mod pso;
+pub mod repeat;
+pub mod space;
+pub mod testfns;
+
+pub use exhaustive::{Exhaustive, ExhaustiveOutcome};
+pub use outcome::{History, Outcome, Status};
+pub use problem::{Evaluation, FnProblem, Problem};
+pub use pso::{
+    BoundHandling, ConstraintHandling, Control, Parallelism, Pso, PsoBuilder, Topology, Velocity,
+};
+pub use repeat::{RepeatOutcome, Repeats, Summary};
+pub use space::{Kind, Point, Space, Variable};
+
+/// A setting, a design space or an optimisation request is not valid.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum OptimizeError {
+    /// A PSO or search setting is out of range.
+    #[error("invalid PSO setting {field} = {value}: {reason}")]
+    Setting {
+        /// The setting (`particles`, `chi`, `velocity_clamp`, …).
+        field: &'static str,
+        /// Its value as given.
+        value: String,
+        /// What would be accepted.
+        reason: String,
+    },
+    /// A design variable is not valid (empty range, no levels, duplicate name).
+    #[error("invalid design variable '{name}': {reason}")]
+    Variable {
+        /// The variable's name.
+        name: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The problem's space or constraint count does not fit what was asked.
+    #[error("invalid problem: {reason}")]
+    Problem {
+        /// What is wrong.
+        reason: String,
+    },
+    /// Exhaustive search was asked of a space that is continuous or too large.
+    #[error("exhaustive search needs a discrete space of at most {limit} points: {reason}")]
+    NotEnumerable {
+        /// The point limit in force.
+        limit: u64,
+        /// Why this space does not qualify.
+        reason: String,
+    },
+}
+
+impl OptimizeError {
+    pub(crate) fn setting(field: &'static str, value: impl ToString, reason: &str) -> Self {
+        OptimizeError::Setting {
+            field,
+            value: value.to_string(),
+            reason: reason.to_string(),
+        }
+    }
+}
