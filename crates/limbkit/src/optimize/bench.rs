@@ -260,6 +260,8 @@ pub struct BenchOutcome {
     pub success_rate: f64,
     /// Mean wall time of one run (ms).
     pub time_per_run_ms: f64,
+    /// Median wall time of one run (ms; robust to runs slowed by other processes).
+    pub time_per_run_median_ms: f64,
     /// Wall time of all runs (s).
     pub total_time_s: f64,
     /// rayon threads available.
@@ -268,6 +270,13 @@ pub struct BenchOutcome {
     pub cancelled: bool,
     #[serde(skip)]
     repeat: RepeatOutcome,
+}
+
+fn capitalised(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map(|f| f.to_uppercase().chain(c).collect())
+        .unwrap_or_default()
 }
 
 /// Runs the benchmark.
@@ -358,6 +367,11 @@ pub fn run(spec: &BenchSpec, control: Control<'_>) -> Result<BenchOutcome, Error
             runs.iter().map(|r| r.time_ms).sum::<f64>() / n as f64
         } else {
             f64::NAN
+        },
+        time_per_run_median_ms: {
+            let mut t: Vec<f64> = runs.iter().map(|r| r.time_ms).collect();
+            t.sort_by(f64::total_cmp);
+            super::repeat::quantile(&t, 0.5)
         },
         total_time_s,
         threads: rayon::current_num_threads(),
@@ -455,7 +469,7 @@ impl BenchOutcome {
             format!("{} of {}", self.feasible_runs, self.runs.len()),
         );
         row(
-            &format!("success rate (f ≤ {})", fmt_num(self.success_target, 7)),
+            &format!("success rate (f ≤ {})", self.success_target),
             format!(
                 "{} % ({} of {})",
                 fmt_num(100.0 * self.success_rate, 3),
@@ -463,7 +477,14 @@ impl BenchOutcome {
                 self.runs.len()
             ),
         );
-        row("time per run [ms]", fmt_num(self.time_per_run_ms, 4));
+        row(
+            "time per run, mean / median [ms]",
+            format!(
+                "{} / {}",
+                fmt_num(self.time_per_run_ms, 4),
+                fmt_num(self.time_per_run_median_ms, 4)
+            ),
+        );
         row("evaluations per run", self.evaluations_per_run.to_string());
         row("threads", self.threads.to_string());
         t
@@ -508,24 +529,39 @@ impl BenchOutcome {
             "convergence_runs.csv",
             self.repeat.runs_history_table("f").to_csv(),
         )?;
-        let log = self.kind == "function";
-        let title = format!(
-            "PSO convergence on {}{} ({} runs)",
-            self.name,
-            if self.shifted == Some(true) {
-                " (shifted)"
-            } else {
-                ""
-            },
-            self.runs.len()
-        );
-        let mut fig =
-            self.repeat
-                .convergence_figure("convergence", &title, Axis::new("best f", ""), log);
-        fig.x = Axis::new("generation", "");
-        if !log {
-            fig = fig.with_hline("best known", self.best_known);
-        }
+        let title = match self.shifted {
+            Some(shift) => format!(
+                "PSO on {}{} (D = {}), {} runs",
+                capitalised(&self.name),
+                if shift { ", shifted" } else { "" },
+                self.dim,
+                self.runs.len()
+            ),
+            None => format!(
+                "PSO on the {} problem, {} runs",
+                self.name.replace('-', " "),
+                self.runs.len()
+            ),
+        };
+        let fig = if self.kind == "function" {
+            self.repeat.convergence_figure(
+                "convergence",
+                &title,
+                Axis::new("log10 of best f", ""),
+                &|f| if f > 0.0 { f.log10() } else { f64::NAN },
+            )
+        } else {
+            let fk = self.best_known;
+            self.repeat.convergence_figure(
+                "convergence",
+                &title,
+                Axis::new("log10 of gap to best known", "%"),
+                &move |f| {
+                    let gap = 100.0 * (f - fk) / fk.abs();
+                    if gap > 0.0 { gap.log10() } else { f64::NAN }
+                },
+            )
+        };
         let png = fig
             .png()
             .map_err(|e| Error::Internal(format!("figure: {e}")))?;

@@ -186,14 +186,18 @@ pub enum Parallelism {
     Serial,
     /// Each generation's evaluations as a rayon parallel iterator (in the current pool).
     Parallel,
-    /// Serial unless the initial swarm took longer than 200 µs to evaluate serially and more
-    /// than one rayon thread is available (cheap objectives lose more to scheduling than they
-    /// gain).
+    /// Serial unless the faster of the first two swarm evaluations (run serially and timed)
+    /// took longer than 200 µs and more than one rayon thread is available (cheap objectives
+    /// lose more to scheduling than they gain).
     Auto,
 }
 
 /// Auto parallelism switches to rayon above this serial time per swarm evaluation.
 const AUTO_PARALLEL_THRESHOLD: Duration = Duration::from_micros(200);
+
+/// Auto parallelism times this many serial swarm evaluations and keeps the fastest (one
+/// evaluation can be slowed by preemption on a busy machine).
+const AUTO_PROBES: u8 = 2;
 
 /// What a run may be interrupted by.
 #[derive(Clone, Copy)]
@@ -733,6 +737,8 @@ struct Run<'p, P: ?Sized> {
     memo: Option<Memo>,
     continuous: bool,
     parallel: bool,
+    /// Auto mode: serial evaluations timed so far and the fastest time.
+    auto_probe: Option<(u8, Duration)>,
     evaluations: u64,
     objective_calls: u64,
     history: History,
@@ -829,14 +835,34 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
             memo,
             continuous: !space.variables().iter().any(|v| v.is_discrete()),
             parallel: pso.parallelism == Parallelism::Parallel,
+            auto_probe: (pso.parallelism == Parallelism::Auto && rayon::current_num_threads() > 1)
+                .then_some((0, Duration::MAX)),
             evaluations: 0,
             objective_calls: 0,
             history: History::with_capacity(pso.generations.saturating_add(1).min(1 << 16)),
         }
     }
 
-    /// Decodes and evaluates the current positions into `f`, `g`, `ev`.
+    /// Decodes and evaluates the current positions into `f`, `g`, `ev`. In auto mode the first
+    /// two swarm evaluations run serially and are timed; the faster of the two decides.
     fn evaluate(&mut self) {
+        match self.auto_probe {
+            Some((k, fastest)) => {
+                let t0 = Instant::now();
+                self.evaluate_swarm();
+                let fastest = fastest.min(t0.elapsed());
+                if k + 1 < AUTO_PROBES {
+                    self.auto_probe = Some((k + 1, fastest));
+                } else {
+                    self.auto_probe = None;
+                    self.parallel = fastest > AUTO_PARALLEL_THRESHOLD;
+                }
+            }
+            None => self.evaluate_swarm(),
+        }
+    }
+
+    fn evaluate_swarm(&mut self) {
         let space = self.problem.space();
         let (d, m) = (self.d, self.m);
         if self.continuous {
@@ -1064,14 +1090,7 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
     fn execute(mut self, control: Control<'_>) -> Outcome {
         let start = Instant::now();
         self.initialise();
-        if self.pso.parallelism == Parallelism::Auto {
-            let t0 = Instant::now();
-            self.evaluate();
-            self.parallel =
-                t0.elapsed() > AUTO_PARALLEL_THRESHOLD && rayon::current_num_threads() > 1;
-        } else {
-            self.evaluate();
-        }
+        self.evaluate();
         self.update_bests(true);
 
         let mut status = Status::MaxGenerations;

@@ -314,35 +314,46 @@ impl RepeatOutcome {
         t
     }
 
-    /// Convergence plot: median best-so-far across runs with the interquartile band and the
-    /// min–max range. With `log10`, the values are plotted as log10 (non-positive values are
-    /// left out) and the axis says so.
-    pub fn convergence_figure(&self, id: &str, title: &str, value: Axis, log10: bool) -> Figure {
-        let c = self.convergence();
-        let tr = |v: &[f64]| -> Vec<f64> {
-            if log10 {
-                v.iter()
-                    .map(|&y| if y > 0.0 { y.log10() } else { f64::NAN })
-                    .collect()
-            } else {
-                v.to_vec()
+    /// Convergence plot: median best-so-far across runs with its interquartile band, and the
+    /// median of the swarm's mean value (dashed). Every plotted value goes through `transform`
+    /// (identity, `log10`, a gap to a known optimum, …; NaN results are left out) and `value`
+    /// labels the transformed axis. Long runs are thinned to at most about 2000 plotted
+    /// generations (every k-th, and the last). The min–max range is in
+    /// [`RepeatOutcome::convergence_table`].
+    pub fn convergence_figure(
+        &self,
+        id: &str,
+        title: &str,
+        value: Axis,
+        transform: &dyn Fn(f64) -> f64,
+    ) -> Figure {
+        let mut c = self.convergence();
+        let len = c.generation.len();
+        if len > 2000 {
+            let k = len.div_ceil(2000);
+            let keep = |v: &mut Vec<f64>| {
+                let last = v[len - 1];
+                let mut t: Vec<f64> = v.iter().copied().step_by(k).collect();
+                if (len - 1) % k != 0 {
+                    t.push(last);
+                }
+                *v = t;
+            };
+            for v in [
+                &mut c.generation,
+                &mut c.best_median,
+                &mut c.best_q1,
+                &mut c.best_q3,
+                &mut c.mean_median,
+            ] {
+                keep(v);
             }
-        };
-        let y = if log10 {
-            Axis::new(format!("log10 of {}", value.label), value.unit)
-        } else {
-            value
-        };
+        }
+        let tr = |v: &[f64]| -> Vec<f64> { v.iter().map(|&y| transform(y)).collect() };
         let n = self.runs.len();
-        Figure::new(id, title, Axis::new("generation", ""), y)
+        Figure::new(id, title, Axis::new("generation", ""), value)
             .with_band(Band {
-                name: format!("min–max of {n} runs"),
-                x: c.generation.clone(),
-                lo: tr(&c.best_min),
-                hi: tr(&c.best_max),
-            })
-            .with_band(Band {
-                name: "interquartile range".into(),
+                name: format!("interquartile range of {n} runs"),
                 x: c.generation.clone(),
                 lo: tr(&c.best_q1),
                 hi: tr(&c.best_q3),
@@ -437,8 +448,9 @@ mod tests {
         let t = r.convergence_table("f");
         assert_eq!(t.rows.len(), 2);
         assert!(t.header.contains(&"best_f_median".to_string()));
-        let f = r.convergence_figure("conv", "t", Axis::new("f", ""), true);
+        let f = r.convergence_figure("conv", "t", Axis::new("log10 f", ""), &f64::log10);
         assert_eq!(f.series[0].y[0], 3.0f64.log10());
+        assert_eq!(f.bands[0].hi[1], 4.0f64.log10());
     }
 
     #[test]
