@@ -8,8 +8,8 @@ use limbkit::optimize::engineering::Engineering;
 use limbkit::optimize::repeat::RepeatOutcome;
 use limbkit::optimize::testfns::{Function, TestFunction};
 use limbkit::optimize::{
-    BoundHandling, Control, Exhaustive, FnProblem, Outcome, Parallelism, Point, Problem, Pso,
-    Repeats, Space, Status, Topology, Variable,
+    BoundHandling, ConstraintHandling, Control, Exhaustive, FnProblem, Outcome, Parallelism, Point,
+    Problem, Pso, Repeats, Space, Status, Topology, Variable,
 };
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -366,4 +366,16 @@ fn closure_problems_with_mixed_variables() {
     assert!(o.feasible);
     let r = RepeatOutcome::from_runs(vec![o], Some(1.1));
     assert_eq!(r.success_rate, Some(1.0));
+
+    // A static L1 penalty is exact once its weight exceeds the constraint's Lagrange multiplier
+    // (here 2·(1.3 − 1) = 0.6 at the optimum): weight 10 finds the same feasible optimum.
+    let pen = Pso::bratton_kennedy_2007()
+        .to_builder()
+        .constraint_handling(ConstraintHandling::StaticPenalty { weight: 10.0 })
+        .build()
+        .unwrap()
+        .minimize(&p, 3);
+    assert_eq!(pen.best_x[0], 6.0);
+    assert!((pen.best_x[1] - 1.0).abs() < 1e-6, "{:?}", pen.best_x);
+    assert!((pen.best_value - 1.09).abs() < 1e-5);
 }

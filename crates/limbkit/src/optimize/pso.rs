@@ -1060,7 +1060,8 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
                             vn = 0.0;
                         }
                         BoundHandling::Reflect => {
-                            y = if y < lo { 2.0 * lo - y } else { 2.0 * hi - y }.clamp(lo, hi);
+                            let mirrored = if y < lo { 2.0 * lo - y } else { 2.0 * hi - y };
+                            y = mirrored.clamp(lo, hi);
                             vn = -vn;
                         }
                         BoundHandling::Reinit => {

@@ -40,7 +40,7 @@ pub fn cos_2pi(z: f64) -> f64 {
     // |z| < 2^51, in two additions instead of a call to `round`.
     const MAGIC: f64 = 6_755_399_441_055_744.0;
     const BIG: f64 = 4_503_599_627_370_496.0; // 2^52
-    // Horner form of Σ_{k=0}^{10} (−1)^k y^{2k} / (2k)!.
+    // Σ_{k=0}^{10} (−1)^k y^{2k} / (2k)! as a polynomial in u = y², coefficients C[k].
     const C: [f64; 11] = [
         1.0,
         -1.0 / 2.0,
@@ -57,11 +57,21 @@ pub fn cos_2pi(z: f64) -> f64 {
     let a = (z - ((z + MAGIC) - MAGIC)).abs();
     let upper = a > 0.25;
     let y = 2.0 * PI * if upper { 0.5 - a } else { a };
-    let y2 = y * y;
-    let mut p = C[10];
-    for c in C[..10].iter().rev() {
-        p = p * y2 + c;
-    }
+    // Estrin's scheme: independent pairs combined by powers of u, so the dependency chain is
+    // five multiply-adds deep instead of Horner's ten.
+    let u = y * y;
+    let u2 = u * u;
+    let u4 = u2 * u2;
+    let u8 = u4 * u4;
+    let p01 = C[0] + C[1] * u;
+    let p23 = C[2] + C[3] * u;
+    let p45 = C[4] + C[5] * u;
+    let p67 = C[6] + C[7] * u;
+    let p89 = C[8] + C[9] * u;
+    let p03 = p01 + p23 * u2;
+    let p47 = p45 + p67 * u2;
+    let p810 = p89 + C[10] * u2;
+    let p = p03 + p47 * u4 + p810 * u8;
     if z.abs() >= BIG {
         1.0
     } else if upper {
