@@ -22,7 +22,7 @@
 //!
 //! ## Why χ = 0.76 is only stable in the constriction form (ERRATA, seed 001 PSO)
 //! Seed 001 prints Eq 24 in the inertia form with ω_k, but its parameters (χ = 0.76,
-//! c1 = c2 = 2.05, "as in [32]") are those of the constriction form. The two forms are the same
+//! c1 = c2 = 2.05, "as in \[32\]") are those of the constriction form. The two forms are the same
 //! recurrence with w = χ and effective accelerations χ·c1, χ·c2, so what matters is which
 //! coefficients multiply the random terms. For a stagnant swarm the second moment of the position
 //! converges only inside Poli's order-2 region (Poli 2009, IEEE TEC 13(4), 712–721):
@@ -52,7 +52,45 @@
 //! * [`exhaustive`]: brute-force oracle for small discrete spaces (parallel, deterministic).
 //! * [`testfns`]: sphere, Rosenbrock, Rastrigin, Ackley, Griewank, optionally shifted.
 //! * [`engineering`]: pressure vessel, welded beam, tension/compression spring.
-//! * [`bench`]: the `limbkit optimize bench` runs (per-seed results, timing, outputs).
+//! * [`bench`](mod@bench): the `limbkit optimize bench` runs (per-seed results, timing, outputs).
+//!
+//! ## Example: choosing two infill levels (the shape of seed 001's study)
+//! ```
+//! use limbkit::optimize::{Control, Exhaustive, Point, Problem, Pso, Repeats, Space, Variable};
+//!
+//! /// One row per infill level: link mass (kg) and stiffness (N/m), as a table would give them.
+//! struct Infill { space: Space, rows: Vec<(f64, f64)> }
+//!
+//! impl Problem for Infill {
+//!     fn space(&self) -> &Space { &self.space }
+//!     fn constraints(&self) -> usize { 1 }
+//!     fn evaluate(&self, x: Point<'_>, g: &mut [f64]) -> f64 {
+//!         let (thigh, shank) = (self.rows[x.level(0)], self.rows[x.level(1)]);
+//!         g[0] = 1.0 - (thigh.1 + shank.1) / 3.0e5; // stiffness at least 3e5 N/m
+//!         thigh.0 + 2.0 * shank.0                  // stand-in for the energy per cycle
+//!     }
+//! }
+//!
+//! let labels: Vec<String> = (0..26).map(|k| format!("{} %", 50 + 2 * k)).collect();
+//! let p = Infill {
+//!     space: Space::new(vec![
+//!         Variable::levels("thigh infill", labels.clone())?,
+//!         Variable::levels("shank infill", labels)?,
+//!     ])?,
+//!     rows: (0..26).map(|k| (1.0 + 0.04 * k as f64, 1.0e5 + 8.0e3 * k as f64)).collect(),
+//! };
+//! let oracle = Exhaustive::default().run(&p, Control::default())?;
+//! let pso = Repeats::from_master(1, 10).target(Some(oracle.best_value));
+//! let runs = pso.run(&Pso::ege_kucuk_2023(), &p, Control::default());
+//! println!(
+//!     "true optimum {:?}, found by {} of 10 repeats",
+//!     p.space().describe(&oracle.best_x),
+//!     runs.found(&oracle.best_x)
+//! );
+//! // No feasible PSO result can beat the oracle.
+//! assert!(runs.runs.iter().filter(|o| o.feasible).all(|o| o.best_value >= oracle.best_value));
+//! # Ok::<(), limbkit::optimize::OptimizeError>(())
+//! ```
 //!
 //! ## Determinism
 //! Every random number is drawn sequentially, in one fixed order, from a ChaCha8 generator

@@ -192,6 +192,9 @@ pub enum Parallelism {
     Auto,
 }
 
+/// The memo is used for all-discrete spaces of at most this many designs.
+const MEMO_MAX_DESIGNS: u64 = 1 << 20;
+
 /// Auto parallelism switches to rayon above this serial time per swarm evaluation.
 const AUTO_PARALLEL_THRESHOLD: Duration = Duration::from_micros(200);
 
@@ -429,8 +432,8 @@ impl PsoBuilder {
         self
     }
 
-    /// Answer repeated points of an all-discrete space from a memo instead of re-evaluating
-    /// (same results, fewer objective calls).
+    /// Answer repeated points of an all-discrete space of at most 2^20 designs from a memo
+    /// instead of re-evaluating (same results, fewer objective calls).
     pub fn memo(mut self, on: bool) -> Self {
         self.s.memo = on;
         self
@@ -787,22 +790,22 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
             .zip(&hi)
             .map(|(l, h)| pso.velocity_clamp.map_or(f64::INFINITY, |k| k * (h - l)))
             .collect();
-        let memo = (pso.memo && space.is_discrete() && space.cardinality().is_some()).then(|| {
-            let cap = space
-                .cardinality()
-                .unwrap_or(0)
-                .min(pso.evaluations_per_run())
-                .min(1 << 20) as usize;
-            Memo {
-                slots: HashMap::with_capacity(cap),
-                f: Vec::with_capacity(cap),
-                g: Vec::with_capacity(cap * m),
-                src: vec![Source::Memo(0); n],
-                pend_dec: vec![0.0; n * d],
-                pend_f: vec![0.0; n],
-                pend_g: vec![0.0; n * m],
-            }
-        });
+        let memo =
+            (pso.memo && space.cardinality().is_some_and(|c| c <= MEMO_MAX_DESIGNS)).then(|| {
+                let cap = space
+                    .cardinality()
+                    .unwrap_or(0)
+                    .min(pso.evaluations_per_run()) as usize;
+                Memo {
+                    slots: HashMap::with_capacity(cap),
+                    f: Vec::with_capacity(cap),
+                    g: Vec::with_capacity(cap * m),
+                    src: vec![Source::Memo(0); n],
+                    pend_dec: vec![0.0; n * d],
+                    pend_f: vec![0.0; n],
+                    pend_g: vec![0.0; n * m],
+                }
+            });
         let unset = Evaluation {
             value: f64::INFINITY,
             violation: f64::INFINITY,
