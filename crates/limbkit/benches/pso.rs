@@ -62,15 +62,19 @@ fn levels_expensive(c: &mut Criterion) {
     });
     let mut g = c.benchmark_group("levels_26x26_0p5ms");
     g.sample_size(10);
-    for (name, mode) in [("serial", Parallelism::Serial), ("auto", Parallelism::Auto)] {
-        let pso = Pso::ege_kucuk_2023()
-            .to_builder()
-            .parallelism(mode)
-            .build()
-            .expect("valid");
-        g.bench_function(format!("pso_610_evals_{name}"), |b| {
-            b.iter(|| black_box(pso.minimize(&p, 3).best_value))
-        });
+    for memo in [true, false] {
+        for (name, mode) in [("serial", Parallelism::Serial), ("auto", Parallelism::Auto)] {
+            let pso = Pso::ege_kucuk_2023()
+                .to_builder()
+                .parallelism(mode)
+                .memo(memo)
+                .build()
+                .expect("valid");
+            let tag = if memo { "memo" } else { "no_memo" };
+            g.bench_function(format!("pso_610_evals_{tag}_{name}"), |b| {
+                b.iter(|| black_box(pso.minimize(&p, 3).best_value))
+            });
+        }
     }
     g.bench_function("exhaustive_676", |b| {
         b.iter(|| {
