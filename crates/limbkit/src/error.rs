@@ -8,6 +8,7 @@
 
 use crate::gait::GaitError;
 use crate::mechanism::cycloid::CycloidError;
+use crate::optimize::OptimizeError;
 use crate::report::output::OutputError;
 use crate::study::file::StudyFileError;
 use crate::units::UnitError;
@@ -63,6 +64,9 @@ pub enum Error {
     /// A cycloidal disc could not be built or exported.
     #[error(transparent)]
     Cycloid(#[from] CycloidError),
+    /// An optimiser setting, design space or search request is invalid.
+    #[error(transparent)]
+    Optimize(#[from] OptimizeError),
     /// Something that should not happen did: a bug in limbkit, not in the input.
     #[error("internal error: {0}")]
     Internal(String),
@@ -74,6 +78,7 @@ impl Error {
     pub fn is_input_error(&self) -> bool {
         match self {
             Error::Unit { .. } | Error::StudyFile(_) | Error::Invalid(_) | Error::Gait(_) => true,
+            Error::Optimize(_) => true,
             Error::Output(e) => e.is_input_error(),
             Error::Cycloid(e) => e.is_input_error(),
             Error::Internal(_) => false,

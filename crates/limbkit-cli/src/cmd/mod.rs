@@ -3,6 +3,7 @@
 mod battery;
 pub(crate) mod cycloid;
 pub(crate) mod gait;
+pub(crate) mod optimize;
 mod reproduce;
 
 use crate::cli::{Cli, CliError, Command};
@@ -14,5 +15,6 @@ pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
         Command::Battery(a) => battery::run(&a),
         Command::Gait(a) => gait::run(&a),
         Command::Cycloid(a) => cycloid::run(&a),
+        Command::Optimize(a) => optimize::run(&a, cli.quiet),
     }
 }
