@@ -6,6 +6,7 @@
 //! (exit code 1). Outcomes such as "the optimizer stopped at its generation limit" are not errors;
 //! they are status enums in the modules that produce them.
 
+use crate::chain::ChainError;
 use crate::report::output::OutputError;
 use crate::study::file::StudyFileError;
 use crate::units::UnitError;
@@ -55,6 +56,10 @@ pub enum Error {
     /// An output directory could not be written.
     #[error(transparent)]
     Output(#[from] OutputError),
+    /// A serial-chain model or evaluation failed (bad model, wrong vector length, unreachable
+    /// IK target, bad URDF).
+    #[error(transparent)]
+    Chain(#[from] ChainError),
     /// Something that should not happen did: a bug in limbkit, not in the input.
     #[error("internal error: {0}")]
     Internal(String),
@@ -67,6 +72,7 @@ impl Error {
         match self {
             Error::Unit { .. } | Error::StudyFile(_) | Error::Invalid(_) => true,
             Error::Output(e) => e.is_input_error(),
+            Error::Chain(e) => e.is_input_error(),
             Error::Internal(_) => false,
         }
     }

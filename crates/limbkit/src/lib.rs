@@ -28,12 +28,16 @@
 //! * [`report`]: plots (SVG/PNG), tables (CSV/HTML), `report.html`, atomic output directories.
 //! * [`study`]: the papers' pipelines with embedded default study files, and `reproduce`.
 //! * [`progress`]: progress reporting for long work.
+//! * [`chain`]: serial chains (DH/URDF): FK, Jacobian, IK, RNEA, M, C, G, compliance.
+//! * [`trajectory`]: quintic, multi-segment and periodic joint trajectories, limit checks.
 
 pub mod actuator;
+pub mod chain;
 pub mod error;
 pub mod progress;
 pub mod report;
 pub mod study;
+pub mod trajectory;
 pub mod units;
 
 pub use error::{Error, InvalidInput, Result};

@@ -1,0 +1,103 @@
+//! Many joint states at once, from CSV text (`limbkit chain ... --states FILE.csv`).
+//!
+//! The header names the columns `q1..qn` (rad or m), optionally `qd1..qdn` (rad/s or m/s) and
+//! `qdd1..qddn` (rad/s² or m/s²), in SI units, in any order; other columns (a time stamp, a
+//! label) are ignored. Missing `qd`/`qdd` columns are zero. The text is passed in: reading the
+//! file is the caller's job.
+
+use serde::Serialize;
+
+use crate::error::{Error, InvalidInput};
+
+/// One joint state (SI).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct JointState {
+    /// Joint positions (rad or m).
+    pub q: Vec<f64>,
+    /// Joint velocities (rad/s or m/s).
+    pub qd: Vec<f64>,
+    /// Joint accelerations (rad/s² or m/s²).
+    pub qdd: Vec<f64>,
+}
+
+/// Parses states for an `n`-joint chain from CSV text. `source` names the file in errors.
+///
+/// # Errors
+/// [`Error::Invalid`] naming the file, row and column for a missing `q` column, a cell that is
+/// not a finite number, or a CSV syntax error.
+pub fn parse_states_csv(text: &str, n: usize, source: &str) -> Result<Vec<JointState>, Error> {
+    let bad = |field: String, value: &str, reason: &str| {
+        Error::from(InvalidInput::new(field, value, reason))
+    };
+    let mut rdr = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    let header = rdr
+        .headers()
+        .map_err(|e| bad(source.to_string(), "header", &e.to_string()))?
+        .clone();
+    let find = |name: String| header.iter().position(|h| h == name);
+    let cols = |prefix: &str| -> Vec<Option<usize>> {
+        (1..=n).map(|k| find(format!("{prefix}{k}"))).collect()
+    };
+    let q = cols("q");
+    let qd = cols("qd");
+    let qdd = cols("qdd");
+    if let Some(k) = q.iter().position(Option::is_none) {
+        return Err(bad(
+            format!("{source}: header"),
+            &header.iter().collect::<Vec<_>>().join(","),
+            &format!("needs columns q1..q{n} (missing q{})", k + 1),
+        ));
+    }
+    let mut out = Vec::new();
+    for (r, rec) in rdr.records().enumerate() {
+        let rec = rec.map_err(|e| bad(format!("{source}: row {}", r + 1), "", &e.to_string()))?;
+        let get = |c: &[Option<usize>]| -> Result<Vec<f64>, Error> {
+            c.iter()
+                .map(|idx| match idx {
+                    None => Ok(0.0),
+                    Some(i) => {
+                        let cell = rec.get(*i).unwrap_or("");
+                        cell.parse::<f64>()
+                            .ok()
+                            .filter(|v| v.is_finite())
+                            .ok_or_else(|| {
+                                bad(
+                                    format!("{source}: row {}, column {}", r + 1, &header[*i]),
+                                    cell,
+                                    "must be a finite number (SI units)",
+                                )
+                            })
+                    }
+                })
+                .collect()
+        };
+        out.push(JointState {
+            q: get(&q)?,
+            qd: get(&qd)?,
+            qdd: get(&qdd)?,
+        });
+    }
+    if out.is_empty() {
+        return Err(bad(source.to_string(), "", "no data rows"));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_columns_in_any_order_and_defaults_rates_to_zero() {
+        let s = parse_states_csv("t,q2,q1\n0,0.2,0.1\n1,0.4,0.3\n", 2, "s.csv").unwrap();
+        assert_eq!(s.len(), 2);
+        assert_eq!(s[1].q, vec![0.3, 0.4]);
+        assert_eq!(s[1].qd, vec![0.0, 0.0]);
+        let e = parse_states_csv("q1\n0.1\n", 2, "s.csv").unwrap_err();
+        assert!(e.to_string().contains("q2"), "{e}");
+        let e = parse_states_csv("q1\nabc\n", 1, "s.csv").unwrap_err();
+        assert!(e.to_string().contains("row 1") && e.is_input_error(), "{e}");
+    }
+}

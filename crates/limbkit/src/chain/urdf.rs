@@ -1,0 +1,300 @@
+//! URDF import and export (the `urdf-rs` crate parses and writes the XML).
+//!
+//! **Import.** The robot must be a serial chain: starting from the root link (the one that is
+//! no joint's child), each link has at most one child joint. `revolute`, `continuous` and
+//! `prismatic` joints become chain joints (joint origin xyz/rpy, axis, limits); `fixed` joints
+//! are folded into the next joint's origin, and the mass of a link attached by a fixed joint is
+//! merged into the moving link it hangs on (parallel-axis theorem). Links rigid with the root
+//! carry no dynamics (they are ground). The fixed transforms after the last moving joint are the
+//! tool: the end frame is the frame of the last link in the chain. URDF carries no gravity, so
+//! the caller gives it. `mimic`, `floating`, `planar` and `spherical` joints are refused.
+//! A revolute joint whose limits are both 0 (a file written without `<limit>`) has no position
+//! limit; a zero velocity or effort means "not given".
+//!
+//! **Export.** [`Chain::to_urdf`] writes the chain's internal form: one link per joint whose
+//! frame is the joint's motion frame (z along the joint axis), so a DH model exports with
+//! `axis = 0 0 1` and the URDF link frames equal the DH frames for modified DH (for standard DH
+//! they are the frames *before* each row's `a`/`α`, which is where the joint moves). A fixed
+//! joint to a link named `end` carries the tool frame. Reading the export back gives the same
+//! kinematics and dynamics (tested).
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::ChainError;
+use super::model::{Chain, Inertial, JointKind, JointLimits, JointSpec};
+use super::transform::Transform;
+
+fn urdf_err(reason: impl Into<String>) -> ChainError {
+    ChainError::Urdf {
+        reason: reason.into(),
+    }
+}
+
+fn inertial_of(l: &urdf_rs::Link) -> Inertial {
+    let i = &l.inertial.inertia;
+    let frame = Transform::from_xyz_rpy(l.inertial.origin.xyz.0, l.inertial.origin.rpy.0);
+    let local = Inertial {
+        mass: l.inertial.mass.value,
+        com: Vector3::zeros(),
+        inertia: Matrix3::new(
+            i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
+        ),
+    };
+    local.expressed_in(&frame)
+}
+
+impl Chain {
+    /// Reads a URDF serial chain (see the module documentation for what is accepted), with
+    /// `gravity` in base axes (m/s²).
+    ///
+    /// # Errors
+    /// [`ChainError::Urdf`] for XML that does not parse or a robot that is not a supported
+    /// serial chain; [`ChainError::InvalidModel`] for invalid values.
+    pub fn from_urdf_str(text: &str, gravity: [f64; 3]) -> Result<Chain, ChainError> {
+        let robot = urdf_rs::read_from_string(text).map_err(|e| urdf_err(e.to_string()))?;
+        let is_child = |name: &str| robot.joints.iter().any(|j| j.child.link == name);
+        let roots: Vec<&urdf_rs::Link> =
+            robot.links.iter().filter(|l| !is_child(&l.name)).collect();
+        let root = match roots.as_slice() {
+            [r] => *r,
+            [] => return Err(urdf_err("no root link (every link is a joint's child)")),
+            many => {
+                return Err(urdf_err(format!(
+                    "{} root links ({}); a chain has one",
+                    many.len(),
+                    many.iter()
+                        .map(|l| l.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+            }
+        };
+        let link_by_name = |name: &str| {
+            robot
+                .links
+                .iter()
+                .find(|l| l.name == name)
+                .ok_or_else(|| urdf_err(format!("joint refers to missing link '{name}'")))
+        };
+        let mut specs: Vec<JointSpec> = Vec::new();
+        // Fixed transforms accumulated since the last moving link's frame (or the base).
+        let mut pending = Transform::identity();
+        let mut current = root.name.clone();
+        let mut visited = vec![current.clone()];
+        loop {
+            let children: Vec<&urdf_rs::Joint> = robot
+                .joints
+                .iter()
+                .filter(|j| j.parent.link == current)
+                .collect();
+            let j = match children.as_slice() {
+                [] => break,
+                [j] => *j,
+                many => {
+                    return Err(urdf_err(format!(
+                        "link '{current}' has {} child joints; limbkit reads serial chains only",
+                        many.len()
+                    )));
+                }
+            };
+            if j.mimic.is_some() {
+                return Err(urdf_err(format!(
+                    "joint '{}': mimic joints are not supported",
+                    j.name
+                )));
+            }
+            let child = link_by_name(&j.child.link)?;
+            if visited.contains(&child.name) {
+                return Err(urdf_err(format!("link '{}' is reached twice", child.name)));
+            }
+            visited.push(child.name.clone());
+            let origin = Transform::from_xyz_rpy(j.origin.xyz.0, j.origin.rpy.0);
+            let kind = match j.joint_type {
+                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+                    Some(JointKind::Revolute)
+                }
+                urdf_rs::JointType::Prismatic => Some(JointKind::Prismatic),
+                urdf_rs::JointType::Fixed => None,
+                ref other => {
+                    return Err(urdf_err(format!(
+                        "joint '{}' is {other:?}; only revolute, continuous, prismatic and fixed joints are supported",
+                        j.name
+                    )));
+                }
+            };
+            match kind {
+                Some(kind) => {
+                    let lim = &j.limit;
+                    let given = |v: f64| (v.is_finite() && v > 0.0).then_some(v);
+                    let position = match j.joint_type {
+                        urdf_rs::JointType::Continuous => None,
+                        _ if lim.lower == 0.0 && lim.upper == 0.0 => None,
+                        _ if lim.lower.is_finite() && lim.upper.is_finite() => {
+                            Some([lim.lower, lim.upper])
+                        }
+                        _ => None,
+                    };
+                    specs.push(JointSpec {
+                        name: j.name.clone(),
+                        kind,
+                        pre: pending * origin,
+                        axis: Vector3::from(j.axis.xyz.0),
+                        post: Transform::identity(),
+                        limits: JointLimits {
+                            position,
+                            velocity: given(lim.velocity),
+                            acceleration: given(lim.acceleration),
+                            effort: given(lim.effort),
+                        },
+                        link: inertial_of(child),
+                        rotor: None,
+                    });
+                    pending = Transform::identity();
+                }
+                None => {
+                    pending = pending * origin;
+                    if let Some(last) = specs.last_mut() {
+                        // The joint frame is `pre · Motion`; the fixed child sits at `pending`
+                        // from it (the axis rotation is applied later by from_joints).
+                        let extra = inertial_of(child).expressed_in(&pending);
+                        last.link = last.link.combined(&extra);
+                    }
+                }
+            }
+            current = child.name.clone();
+        }
+        if specs.is_empty() {
+            return Err(urdf_err("no revolute, continuous or prismatic joint"));
+        }
+        let name = if robot.name.is_empty() {
+            "urdf"
+        } else {
+            &robot.name
+        };
+        Chain::from_joints(name, specs, pending, gravity)
+    }
+
+    /// The chain as URDF text (see the module documentation for the frames used). Gravity is
+    /// written in a comment because URDF has no place for it.
+    ///
+    /// # Errors
+    /// [`ChainError::Urdf`] if the XML writer fails.
+    pub fn to_urdf(&self) -> Result<String, ChainError> {
+        let pose = |t: &Transform| urdf_rs::Pose {
+            xyz: urdf_rs::Vec3(t.translation.into()),
+            rpy: urdf_rs::Vec3(t.rpy()),
+        };
+        let mut links = vec![urdf_rs::Link {
+            name: "base".into(),
+            inertial: urdf_rs::Inertial::default(),
+            visual: vec![],
+            collision: vec![],
+        }];
+        let mut joints = Vec::new();
+        let mut parent = "base".to_string();
+        for (info, b) in self.joints.iter().zip(&self.bodies) {
+            let child = format!("{}_link", info.name);
+            let i = &b.inertia;
+            links.push(urdf_rs::Link {
+                name: child.clone(),
+                inertial: urdf_rs::Inertial {
+                    origin: urdf_rs::Pose {
+                        xyz: urdf_rs::Vec3(b.com.into()),
+                        rpy: urdf_rs::Vec3([0.0; 3]),
+                    },
+                    mass: urdf_rs::Mass { value: b.mass },
+                    inertia: urdf_rs::Inertia {
+                        ixx: i[(0, 0)],
+                        ixy: i[(0, 1)],
+                        ixz: i[(0, 2)],
+                        iyy: i[(1, 1)],
+                        iyz: i[(1, 2)],
+                        izz: i[(2, 2)],
+                    },
+                },
+                visual: vec![],
+                collision: vec![],
+            });
+            let l = &info.limits;
+            let (joint_type, lower, upper) = match (b.kind, l.position) {
+                (JointKind::Revolute, Some([lo, hi])) => (urdf_rs::JointType::Revolute, lo, hi),
+                (JointKind::Revolute, None) => (urdf_rs::JointType::Continuous, 0.0, 0.0),
+                (JointKind::Prismatic, Some([lo, hi])) => (urdf_rs::JointType::Prismatic, lo, hi),
+                (JointKind::Prismatic, None) => (
+                    urdf_rs::JointType::Prismatic,
+                    f64::NEG_INFINITY,
+                    f64::INFINITY,
+                ),
+            };
+            joints.push(urdf_rs::Joint {
+                name: info.name.clone(),
+                joint_type,
+                origin: pose(&b.origin()),
+                parent: urdf_rs::LinkName {
+                    link: parent.clone(),
+                },
+                child: urdf_rs::LinkName {
+                    link: child.clone(),
+                },
+                axis: urdf_rs::Axis {
+                    xyz: urdf_rs::Vec3([0.0, 0.0, 1.0]),
+                },
+                limit: urdf_rs::JointLimit {
+                    lower,
+                    upper,
+                    effort: l.effort.unwrap_or(0.0),
+                    velocity: l.velocity.unwrap_or(0.0),
+                    acceleration: l.acceleration.unwrap_or(f64::INFINITY),
+                    deceleration: l.acceleration.unwrap_or(f64::INFINITY),
+                    jerk: f64::INFINITY,
+                },
+                calibration: None,
+                dynamics: None,
+                mimic: None,
+                safety_controller: None,
+            });
+            parent = child;
+        }
+        links.push(urdf_rs::Link {
+            name: "end".into(),
+            inertial: urdf_rs::Inertial::default(),
+            visual: vec![],
+            collision: vec![],
+        });
+        joints.push(urdf_rs::Joint {
+            name: "end_fixed".into(),
+            joint_type: urdf_rs::JointType::Fixed,
+            origin: pose(&self.tool),
+            parent: urdf_rs::LinkName { link: parent },
+            child: urdf_rs::LinkName { link: "end".into() },
+            axis: urdf_rs::Axis::default(),
+            limit: urdf_rs::JointLimit::default(),
+            calibration: None,
+            dynamics: None,
+            mimic: None,
+            safety_controller: None,
+        });
+        let robot = urdf_rs::Robot {
+            name: self.name.clone(),
+            version: None,
+            links,
+            joints,
+            materials: vec![],
+        };
+        let xml = urdf_rs::write_to_string(&robot).map_err(|e| urdf_err(e.to_string()))?;
+        let g = self.gravity;
+        let rotors = if self.joints.iter().any(|j| j.rotor.is_some()) {
+            " Rotor inertias are not exported (URDF has no field for them)."
+        } else {
+            ""
+        };
+        Ok(format!(
+            "<?xml version=\"1.0\"?>\n<!-- {} exported by limbkit {}. Gravity is not part of URDF: this model uses [{}, {}, {}] m/s^2 in the base frame.{rotors} -->\n{xml}\n",
+            self.name,
+            crate::VERSION,
+            g.x,
+            g.y,
+            g.z
+        ))
+    }
+}
