@@ -703,6 +703,9 @@ impl Trajectory {
     }
 }
 
+/// Relative slack for limit checks (round-off of trajectories that touch a limit).
+const ROUND_OFF: f64 = 1e-12;
+
 /// Seed 001 Table 2 lower position limits (rad).
 pub const SEED001_THETA_MIN: [f64; 3] = [0.0, -0.32, 0.0];
 /// Seed 001 Table 2 upper position limits (rad).
@@ -781,8 +784,9 @@ impl Samples {
     }
 
     /// The worst excess per joint and limit (position, velocity, acceleration, and effort when
-    /// efforts are present); empty if everything is within limits. Limits beyond the samples'
-    /// joints are ignored.
+    /// efforts are present); empty if everything is within limits. An excess below 1e-12 of
+    /// max(1, |limit|) is round-off of a trajectory that touches its limit and is not reported.
+    /// Limits beyond the samples' joints are ignored.
     pub fn violations(&self, limits: &[JointLimits]) -> Vec<LimitViolation> {
         let mut out = Vec::new();
         for (j, l) in limits.iter().enumerate() {
@@ -793,7 +797,7 @@ impl Samples {
                     for (k, r) in rows.iter().enumerate() {
                         let Some(&v) = r.get(j) else { continue };
                         let (excess, lim) = bound(v);
-                        if excess > 0.0 {
+                        if excess > ROUND_OFF * lim.abs().max(1.0) {
                             count += 1;
                             let old = worst.map_or(0.0, |w| bound(w.value).0);
                             if worst.is_none() || excess > old {
