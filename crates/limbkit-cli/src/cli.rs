@@ -14,7 +14,7 @@ use limbkit::study::StudySource;
 #[derive(Debug, Parser)]
 #[command(name = "limbkit", version, about = "limbkit: design, simulate and optimise powered prosthetic legs", long_about = None)]
 #[command(
-    after_help = "Not yet built (planned, see ARCHITECTURE.md): optimize, chain, gait, fourbar, cycloid, knee, leg.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
+    after_help = "Not yet built (planned, see ARCHITECTURE.md): optimize, gait, fourbar, cycloid, knee, leg.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
 )]
 pub(crate) struct Cli {
     /// Hide progress bars.
@@ -31,6 +31,8 @@ pub(crate) enum Command {
     Reproduce(ReproduceArgs),
     /// Battery runtime, gait cycles and steps per charge from average power (seed 001 Table 7).
     Battery(StudyCommandArgs),
+    /// Serial-chain kinematics, dynamics and stiffness of a DH/URDF model (seed 001 Section 2).
+    Chain(crate::cmd::chain::ChainArgs),
 }
 
 /// Arguments of `limbkit reproduce`.

@@ -129,9 +129,9 @@ impl Quintic {
             [1.0, 5.0, 10.0, 10.0, 5.0, 1.0],
         ];
         let mut s = [0.0; 6];
-        for k in 0..6 {
-            for j in 0..=k {
-                s[j] += self.c[k] * binom[k][j] * (-self.t0).powi((k - j) as i32);
+        for (k, row) in binom.iter().enumerate() {
+            for (j, b) in row.iter().enumerate().take(k + 1) {
+                s[j] += self.c[k] * b * (-self.t0).powi((k - j) as i32);
             }
         }
         s

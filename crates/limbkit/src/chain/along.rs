@@ -20,11 +20,7 @@ pub struct TorqueBasis {
 impl TorqueBasis {
     /// Number of samples.
     pub fn len(&self) -> usize {
-        if self.n == 0 {
-            0
-        } else {
-            self.rotor.len() / self.n
-        }
+        self.rotor.len().checked_div(self.n).unwrap_or(0)
     }
 
     /// `true` without samples.

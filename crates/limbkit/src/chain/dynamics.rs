@@ -97,7 +97,9 @@ impl Chain {
         (f, n)
     }
 
-    /// RNEA with an explicit gravity vector; lengths are checked by the callers.
+    /// RNEA with an explicit gravity vector; lengths are checked by the callers. One outward
+    /// loop computes each link's velocity, acceleration and wrench; one inward loop sums the
+    /// wrenches. Only cos/sin and the wrenches are kept per joint (stack arrays).
     #[inline(always)]
     fn rnea_unchecked(
         &self,
@@ -108,29 +110,62 @@ impl Chain {
         tau: &mut [f64],
     ) {
         let n = self.bodies.len();
-        let mut o = Outward {
-            cs: [(1.0, 0.0); MAX_DOF],
-            pos: [Vector3::zeros(); MAX_DOF],
-            w: [Vector3::zeros(); MAX_DOF],
-            wd: [Vector3::zeros(); MAX_DOF],
-            vd: [Vector3::zeros(); MAX_DOF],
-        };
-        self.outward(q, qd, qdd, g, &mut o);
+        let mut cs = [(1.0, 0.0); MAX_DOF];
+        let mut fs = [Vector3::zeros(); MAX_DOF];
+        let mut ns = [Vector3::zeros(); MAX_DOF];
+        let mut w = Vector3::zeros();
+        let mut wd = Vector3::zeros();
+        let mut vd = -g;
+        for (i, b) in self.bodies.iter().enumerate() {
+            let (c, s, p) = match b.kind {
+                JointKind::Revolute => {
+                    let (s, c) = q[i].sin_cos();
+                    (c, s, b.pos)
+                }
+                JointKind::Prismatic => (1.0, 0.0, b.pos + b.rot.column(2) * q[i]),
+            };
+            let a = wd.cross(&p) + w.cross(&w.cross(&p)) + vd;
+            let wp = rzt(c, s, &(b.rot_t * w));
+            let wdp = rzt(c, s, &(b.rot_t * wd));
+            vd = rzt(c, s, &(b.rot_t * a));
+            match b.kind {
+                JointKind::Revolute => {
+                    w = Vector3::new(wp.x, wp.y, wp.z + qd[i]);
+                    // wp × (0, 0, q̇) = (wp.y q̇, −wp.x q̇, 0)
+                    wd = Vector3::new(wdp.x + wp.y * qd[i], wdp.y - wp.x * qd[i], wdp.z + qdd[i]);
+                }
+                JointKind::Prismatic => {
+                    w = wp;
+                    wd = wdp;
+                    let zqd = Vector3::new(0.0, 0.0, qd[i]);
+                    vd += w.cross(&zqd) * 2.0 + Vector3::new(0.0, 0.0, qdd[i]);
+                }
+            }
+            let vc = wd.cross(&b.com) + w.cross(&w.cross(&b.com)) + vd;
+            let f = vc * b.mass;
+            let iw = b.inertia * w;
+            cs[i] = (c, s);
+            fs[i] = f;
+            ns[i] = b.inertia * wd + w.cross(&iw) + b.com.cross(&f);
+        }
         // Inward: force f and moment nm (about the M_i origin) of link i and everything beyond.
         let mut f = Vector3::zeros();
         let mut nm = Vector3::zeros();
         for i in (0..n).rev() {
-            let (fi, ni) = self.link_wrench(i, &o);
             if i + 1 < n {
                 let child = &self.bodies[i + 1];
-                let (c, s) = o.cs[i + 1];
+                let (c, s) = cs[i + 1];
+                let p = match child.kind {
+                    JointKind::Revolute => child.pos,
+                    JointKind::Prismatic => child.pos + child.rot.column(2) * q[i + 1],
+                };
                 let rf = child.rot * rz(c, s, &f);
                 let rn = child.rot * rz(c, s, &nm);
-                nm = ni + rn + o.pos[i + 1].cross(&rf);
-                f = fi + rf;
+                nm = ns[i] + rn + p.cross(&rf);
+                f = fs[i] + rf;
             } else {
-                f = fi;
-                nm = ni;
+                f = fs[i];
+                nm = ns[i];
             }
             let b = &self.bodies[i];
             tau[i] = match b.kind {
@@ -461,7 +496,7 @@ fn cholesky_solve(a: &mut [f64], n: usize, b: &mut [f64]) -> Result<(), ChainErr
         for k in 0..j {
             d -= a[j * n + k] * a[j * n + k];
         }
-        if !(d > 1e-14 * scale) || !d.is_finite() {
+        if d.is_nan() || d <= 1e-14 * scale || !d.is_finite() {
             return Err(ChainError::SingularMassMatrix { joint: j });
         }
         let d = d.sqrt();

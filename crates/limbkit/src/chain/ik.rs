@@ -24,6 +24,10 @@ pub struct DlsOptions {
     pub max_iterations: usize,
     /// Keep every joint inside its position limits. Default true.
     pub respect_limits: bool,
+    /// If the solve from `q0` does not converge, retry from a fixed list of starts (all
+    /// joints at 0, at the middle, at ¼ and at ¾ of their ranges) and keep the best. The list
+    /// is deterministic. Default true.
+    pub restarts: bool,
 }
 
 impl Default for DlsOptions {
@@ -33,6 +37,7 @@ impl Default for DlsOptions {
             tolerance: 1e-10,
             max_iterations: 500,
             respect_limits: true,
+            restarts: true,
         }
     }
 }
@@ -74,12 +79,47 @@ pub struct DlsOutcome {
 }
 
 impl Chain {
-    /// Joint vector placing the end-frame origin at `target` (m, base axes), starting from `q0`.
+    /// Joint vector placing the end-frame origin at `target` (m, base axes), starting from `q0`
+    /// (then from the restart list of [`DlsOptions::restarts`]). `iterations` counts every
+    /// start tried.
     ///
     /// # Errors
     /// [`ChainError::DofMismatch`] if `q0` has the wrong length; [`ChainError::InvalidModel`]
     /// for a non-finite target or start, or invalid options.
     pub fn ik_dls(
+        &self,
+        target: [f64; 3],
+        q0: &[f64],
+        opts: &DlsOptions,
+    ) -> Result<DlsOutcome, ChainError> {
+        let mut best = self.dls_single(target, q0, opts)?;
+        if best.status == DlsStatus::Converged || !opts.restarts {
+            return Ok(best);
+        }
+        let mut total = best.iterations;
+        for frac in [None, Some(0.5), Some(0.25), Some(0.75)] {
+            let start: Vec<f64> = self
+                .joints
+                .iter()
+                .map(|j| match (frac, j.limits.position) {
+                    (Some(f), Some([lo, hi])) => lo + f * (hi - lo),
+                    _ => 0.0,
+                })
+                .collect();
+            let out = self.dls_single(target, &start, opts)?;
+            total += out.iterations;
+            if out.residual_m < best.residual_m {
+                best = out;
+            }
+            if best.status == DlsStatus::Converged {
+                break;
+            }
+        }
+        best.iterations = total;
+        Ok(best)
+    }
+
+    fn dls_single(
         &self,
         target: [f64; 3],
         q0: &[f64],
@@ -117,25 +157,12 @@ impl Chain {
                 break;
             }
             it += 1;
-            let mut jjt = Matrix3::zeros();
-            for c in &cols[..n] {
-                let v = Vector3::new(c[0], c[1], c[2]);
-                jjt += v * v.transpose();
-            }
             let mut accepted = false;
             while lambda < 1e6 {
-                let a = jjt + Matrix3::identity() * (lambda * lambda);
-                let Some(y) = a.lu().solve(&e) else {
+                let Some(trial) = self.dls_step(&q[..n], &cols[..n], &e, lambda, opts) else {
                     lambda *= 10.0;
                     continue;
                 };
-                let mut trial = q;
-                for (j, c) in cols[..n].iter().enumerate() {
-                    trial[j] += c[0] * y.x + c[1] * y.y + c[2] * y.z;
-                }
-                if opts.respect_limits {
-                    self.project(&mut trial[..n]);
-                }
                 let mut tcols = [[0.0; 6]; MAX_DOF];
                 let te = target
                     - self
@@ -170,6 +197,62 @@ impl Chain {
             iterations: it,
             status,
         })
+    }
+
+    /// One damped step from `q` with damping `lambda`; joints at a position limit whose step
+    /// would push further out are frozen (their Jacobian column removed) and the step
+    /// recomputed, so the free joints still make progress (an active-set projection).
+    fn dls_step(
+        &self,
+        q: &[f64],
+        cols: &[[f64; 6]],
+        e: &Vector3<f64>,
+        lambda: f64,
+        opts: &DlsOptions,
+    ) -> Option<[f64; MAX_DOF]> {
+        let n = q.len();
+        let mut frozen = [false; MAX_DOF];
+        loop {
+            let mut jjt = Matrix3::zeros();
+            for (j, c) in cols.iter().enumerate() {
+                if !frozen[j] {
+                    let v = Vector3::new(c[0], c[1], c[2]);
+                    jjt += v * v.transpose();
+                }
+            }
+            let a = jjt + Matrix3::identity() * (lambda * lambda);
+            let y = a.lu().solve(e)?;
+            let mut trial = [0.0; MAX_DOF];
+            trial[..n].copy_from_slice(q);
+            let mut newly_frozen = false;
+            for (j, c) in cols.iter().enumerate() {
+                if frozen[j] {
+                    continue;
+                }
+                let dq = c[0] * y.x + c[1] * y.y + c[2] * y.z;
+                if opts.respect_limits {
+                    if let Some([lo, hi]) = self.joints[j].limits.position {
+                        let at_lo = q[j] <= lo && dq < 0.0;
+                        let at_hi = q[j] >= hi && dq > 0.0;
+                        if at_lo || at_hi {
+                            frozen[j] = true;
+                            newly_frozen = true;
+                            continue;
+                        }
+                    }
+                }
+                trial[j] += dq;
+            }
+            if !newly_frozen {
+                if opts.respect_limits {
+                    self.project(&mut trial[..n]);
+                }
+                return Some(trial);
+            }
+            if frozen[..n].iter().all(|f| *f) {
+                return None;
+            }
+        }
     }
 
     /// Moves each joint variable onto its position range (the solver's projection step).

@@ -45,6 +45,8 @@ pub use model::{
     Chain, DhConvention, DhDescription, DhJoint, DhRow, Inertial, JointInfo, JointKind,
     JointLimits, JointSpec, MAX_DOF, Rotor,
 };
+/// The linear-algebra crate of the public API (`DMatrix`, `Matrix3`, `Vector3`), re-exported.
+pub use nalgebra;
 pub use transform::Transform;
 
 /// What went wrong building or evaluating a chain.
@@ -114,8 +116,9 @@ pub enum ChainError {
 }
 
 impl ChainError {
-    /// `true` when the user can fix the error by changing the input (all variants except a
-    /// singular mass matrix met inside a simulation, which still stems from the model).
+    /// `true` when the user can fix the error by changing the input. Every variant is caused
+    /// by the model or the arguments given (a singular mass matrix comes from a joint that
+    /// moves nothing), so this is always `true`; it exists so that [`crate::Error`] can ask.
     pub fn is_input_error(&self) -> bool {
         true
     }

@@ -5,9 +5,11 @@
 //! files are explicit (see [`crate::units`]), unknown keys are rejected (see [`file`]).
 //!
 //! * [`battery`]: battery runtime and steps per charge (seed 001 Section 8, Table 7).
+//! * [`chain`]: reproduction rows of seed 001 Section 2 (IK, dynamics and Table 2 errata).
 //! * [`reproduce`]: runs every built-in paper study and compares with the printed values.
 
 pub mod battery;
+pub mod chain;
 pub mod file;
 pub mod reproduce;
 

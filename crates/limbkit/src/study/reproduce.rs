@@ -250,7 +250,7 @@ fn battery_rows(out: &battery::BatteryOutcome) -> Result<Vec<Row>, Error> {
 /// # Errors
 /// [`Error::Internal`] if a built-in study fails (they are tested not to).
 pub fn run(progress: &dyn Progress) -> Result<Reproduction, Error> {
-    let studies = 1;
+    let studies = 2;
     progress.start("reproduce: built-in studies", studies);
     let mut rows = Vec::new();
     let mut outputs = OutputSet::new();
@@ -260,6 +260,11 @@ pub fn run(progress: &dyn Progress) -> Result<Reproduction, Error> {
     let out = battery::run(&battery::load(&src).map_err(internal)?).map_err(internal)?;
     rows.extend(battery_rows(&out)?);
     outputs.add_all("battery", out.outputs(&src)?)?;
+    progress.inc(1);
+
+    let (chain_rows, chain_outputs) = super::chain::chain_rows()?;
+    rows.extend(chain_rows);
+    outputs.add_all("chain", chain_outputs)?;
     progress.inc(1);
 
     progress.finish();
