@@ -3,16 +3,91 @@
 //!
 //! Targets (issue 4): RNEA ≤ 0.2 µs (3-DoF) and ≤ 0.45 µs (Puma 560), no allocation per call.
 //! Run: `cargo bench -p limbkit --bench chain`.
+//!
+//! Every function is measured twice: `wall/…` with criterion's wall clock, and `cpu/…` with
+//! the thread's CPU time (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)` via the `cpu-time` crate),
+//! which stays meaningful when other processes load the machine: time the thread spends
+//! descheduled is not counted.
 
 use std::hint::black_box;
+use std::time::Duration;
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::measurement::{Measurement, ValueFormatter};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use limbkit::chain::{Chain, MAX_DOF};
 
-fn bench_model(c: &mut Criterion, name: &str, q: &[f64], qd: &[f64], qdd: &[f64]) {
+/// Thread CPU time as a criterion measurement.
+struct CpuTime;
+
+/// Formats nanoseconds like criterion's wall-clock formatter.
+struct NsFormatter;
+
+impl ValueFormatter for NsFormatter {
+    fn scale_values(&self, typical: f64, values: &mut [f64]) -> &'static str {
+        let (factor, unit) = if typical < 1e3 {
+            (1.0, "ns")
+        } else if typical < 1e6 {
+            (1e-3, "µs")
+        } else if typical < 1e9 {
+            (1e-6, "ms")
+        } else {
+            (1e-9, "s")
+        };
+        for v in values.iter_mut() {
+            *v *= factor;
+        }
+        unit
+    }
+
+    fn scale_throughputs(
+        &self,
+        _typical: f64,
+        _throughput: &Throughput,
+        _values: &mut [f64],
+    ) -> &'static str {
+        "elements"
+    }
+
+    fn scale_for_machines(&self, _values: &mut [f64]) -> &'static str {
+        "ns"
+    }
+}
+
+impl Measurement for CpuTime {
+    type Intermediate = cpu_time::ThreadTime;
+    type Value = Duration;
+
+    fn start(&self) -> Self::Intermediate {
+        cpu_time::ThreadTime::now()
+    }
+    fn end(&self, i: Self::Intermediate) -> Self::Value {
+        i.elapsed()
+    }
+    fn add(&self, v1: &Self::Value, v2: &Self::Value) -> Self::Value {
+        *v1 + *v2
+    }
+    fn zero(&self) -> Self::Value {
+        Duration::ZERO
+    }
+    fn to_f64(&self, value: &Self::Value) -> f64 {
+        value.as_nanos() as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        &NsFormatter
+    }
+}
+
+fn bench_model<M: Measurement>(
+    c: &mut Criterion<M>,
+    clock: &str,
+    name: &str,
+    q: &[f64],
+    qd: &[f64],
+    qdd: &[f64],
+) {
     let chain = Chain::builtin(name).expect("built-in model");
     let n = chain.dof();
-    let mut g = c.benchmark_group(name);
+    let mut g = c.benchmark_group(format!("{clock}/{name}"));
     g.bench_function("fk_end", |b| {
         b.iter(|| chain.end_pose(black_box(q)).expect("fk"))
     });
@@ -74,9 +149,10 @@ fn bench_model(c: &mut Criterion, name: &str, q: &[f64], qd: &[f64], qdd: &[f64]
     g.finish();
 }
 
-fn benches(c: &mut Criterion) {
+fn both<M: Measurement>(c: &mut Criterion<M>, clock: &str) {
     bench_model(
         c,
+        clock,
         "prosthesis3",
         &[0.3, -0.1, 0.1],
         &[1.0, -0.5, 0.25],
@@ -84,6 +160,7 @@ fn benches(c: &mut Criterion) {
     );
     bench_model(
         c,
+        clock,
         "puma560",
         &[0.1, 0.4, -0.8, 0.3, 0.6, -0.2],
         &[0.5, -0.3, 0.4, 1.0, -0.8, 0.6],
@@ -91,5 +168,18 @@ fn benches(c: &mut Criterion) {
     );
 }
 
-criterion_group!(chain, benches);
-criterion_main!(chain);
+fn wall(c: &mut Criterion) {
+    both(c, "wall");
+}
+
+fn cpu(c: &mut Criterion<CpuTime>) {
+    both(c, "cpu");
+}
+
+criterion_group!(wall_clock, wall);
+criterion_group! {
+    name = cpu_clock;
+    config = Criterion::default().with_measurement(CpuTime);
+    targets = cpu
+}
+criterion_main!(wall_clock, cpu_clock);

@@ -60,9 +60,9 @@ impl Chain {
             };
             // Parent quantities in the rotated (pre-motion) joint frame, then about z.
             let a = wd.cross(&p) + w.cross(&w.cross(&p)) + vd;
-            let wp = rzt(c, s, &(b.rot_t * w));
-            let wdp = rzt(c, s, &(b.rot_t * wd));
-            let vdp = rzt(c, s, &(b.rot_t * a));
+            let wp = rzt(c, s, &b.orot.tmul(&w));
+            let wdp = rzt(c, s, &b.orot.tmul(&wd));
+            let vdp = rzt(c, s, &b.orot.tmul(&a));
             match b.kind {
                 JointKind::Revolute => {
                     let zqd = Vector3::new(0.0, 0.0, qd[i]);
@@ -125,9 +125,9 @@ impl Chain {
                 JointKind::Prismatic => (1.0, 0.0, b.pos + b.rot.column(2) * q[i]),
             };
             let a = wd.cross(&p) + w.cross(&w.cross(&p)) + vd;
-            let wp = rzt(c, s, &(b.rot_t * w));
-            let wdp = rzt(c, s, &(b.rot_t * wd));
-            vd = rzt(c, s, &(b.rot_t * a));
+            let wp = rzt(c, s, &b.orot.tmul(&w));
+            let wdp = rzt(c, s, &b.orot.tmul(&wd));
+            vd = rzt(c, s, &b.orot.tmul(&a));
             match b.kind {
                 JointKind::Revolute => {
                     w = Vector3::new(wp.x, wp.y, wp.z + qd[i]);
@@ -159,8 +159,8 @@ impl Chain {
                     JointKind::Revolute => child.pos,
                     JointKind::Prismatic => child.pos + child.rot.column(2) * q[i + 1],
                 };
-                let rf = child.rot * rz(c, s, &f);
-                let rn = child.rot * rz(c, s, &nm);
+                let rf = child.orot.mul(&rz(c, s, &f));
+                let rn = child.orot.mul(&rz(c, s, &nm));
                 nm = ns[i] + rn + p.cross(&rf);
                 f = fs[i] + rf;
             } else {
@@ -403,7 +403,7 @@ impl Chain {
             let (c, s) = o.cs[i];
             let p = o.pos[i];
             let vp = v + w_parent.cross(&p);
-            v = rzt(c, s, &(b.rot_t * vp));
+            v = rzt(c, s, &b.orot.tmul(&vp));
             if b.kind == JointKind::Prismatic {
                 v += Vector3::new(0.0, 0.0, qd[i]);
             }
@@ -460,8 +460,8 @@ impl Chain {
                 };
                 let b = &self.bodies[j];
                 let (c, s) = o.cs[j];
-                let rf = b.rot * rz(c, s, &f);
-                let rn = b.rot * rz(c, s, &nm);
+                let rf = b.orot.mul(&rz(c, s, &f));
+                let rn = b.orot.mul(&rz(c, s, &nm));
                 nm = rn + o.pos[j].cross(&rf);
                 f = rf;
             }

@@ -311,8 +311,8 @@ pub(crate) struct Body {
     pub(crate) kind: JointKind,
     /// Rotation of `origin_i`.
     pub(crate) rot: Matrix3<f64>,
-    /// Its transpose.
-    pub(crate) rot_t: Matrix3<f64>,
+    /// The same rotation in the form the dynamics apply fastest.
+    pub(crate) orot: OriginRot,
     /// Translation of `origin_i` (m).
     pub(crate) pos: Vector3<f64>,
     /// Link mass (kg).
@@ -338,6 +338,57 @@ impl Body {
             mass: self.mass,
             com: self.com,
             inertia: self.inertia,
+        }
+    }
+}
+
+/// A joint origin's rotation, stored as a rotation about x when it is one (every DH row with
+/// zero offset in either convention), so the dynamics multiply by it with four products.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum OriginRot {
+    /// `RotX(θ)` with `c = cos θ`, `s = sin θ`.
+    X { c: f64, s: f64 },
+    /// Any rotation and its transpose.
+    General { m: Matrix3<f64>, mt: Matrix3<f64> },
+}
+
+impl OriginRot {
+    pub(crate) fn new(r: &Matrix3<f64>) -> Self {
+        let is_x = r[(0, 0)] == 1.0
+            && r[(0, 1)] == 0.0
+            && r[(0, 2)] == 0.0
+            && r[(1, 0)] == 0.0
+            && r[(2, 0)] == 0.0
+            && r[(1, 1)] == r[(2, 2)]
+            && r[(2, 1)] == -r[(1, 2)];
+        if is_x {
+            OriginRot::X {
+                c: r[(1, 1)],
+                s: r[(2, 1)],
+            }
+        } else {
+            OriginRot::General {
+                m: *r,
+                mt: r.transpose(),
+            }
+        }
+    }
+
+    /// `R · v`.
+    #[inline(always)]
+    pub(crate) fn mul(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        match self {
+            OriginRot::X { c, s } => Vector3::new(v.x, c * v.y - s * v.z, s * v.y + c * v.z),
+            OriginRot::General { m, .. } => m * v,
+        }
+    }
+
+    /// `Rᵀ · v`.
+    #[inline(always)]
+    pub(crate) fn tmul(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        match self {
+            OriginRot::X { c, s } => Vector3::new(v.x, c * v.y + s * v.z, c * v.z - s * v.y),
+            OriginRot::General { mt, .. } => mt * v,
         }
     }
 }
@@ -521,7 +572,7 @@ impl Chain {
             bodies.push(Body {
                 kind: j.kind,
                 rot: origin.rotation,
-                rot_t: origin.rotation.transpose(),
+                orot: OriginRot::new(&origin.rotation),
                 pos: origin.translation,
                 mass: link.mass,
                 com: link.com,
