@@ -28,8 +28,10 @@ fn hot_paths_do_not_allocate() {
                 c.jacobian_into(&q, &mut cols[..n]).unwrap();
                 c.rnea_into(&q, &qd, &qdd, &mut tau[..n]).unwrap();
                 c.mass_matrix_into(&q, &mut m[..n * n]).unwrap();
-                c.forward_dynamics_into(&q, &qd, &qdd, &mut acc[..n]).unwrap();
-                c.torque_by_link_into(&q, &qd, &qdd, &mut m[..n * n]).unwrap();
+                c.forward_dynamics_into(&q, &qd, &qdd, &mut acc[..n])
+                    .unwrap();
+                c.torque_by_link_into(&q, &qd, &qdd, &mut m[..n * n])
+                    .unwrap();
                 c.energy(&q, &qd).unwrap();
             }
         });

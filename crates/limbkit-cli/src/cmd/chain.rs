@@ -594,12 +594,14 @@ fn show(a: &ShowArgs) -> Result<(), CliError> {
                 "joint",
                 "type",
                 "position range",
-                "velocity",
-                "acceleration",
-                "effort",
-                "link mass_kg",
+                "max |velocity|",
+                "max |acceleration|",
+                "max |effort|",
+                "link_mass_kg",
             ]);
-            let opt = |v: Option<f64>| v.map_or_else(|| "—".to_string(), |x| fmt_num(x, 5));
+            let opt = |v: Option<f64>, unit: &str| {
+                v.map_or_else(|| "—".to_string(), |x| format!("{} {unit}", fmt_num(x, 5)))
+            };
             for (i, j) in chain.joints().iter().enumerate() {
                 let u = j.kind.position_unit();
                 t.push([
@@ -609,9 +611,9 @@ fn show(a: &ShowArgs) -> Result<(), CliError> {
                         || "—".to_string(),
                         |[lo, hi]| format!("[{}, {}] {u}", fmt_num(lo, 5), fmt_num(hi, 5)),
                     ),
-                    opt(j.limits.velocity),
-                    opt(j.limits.acceleration),
-                    opt(j.limits.effort),
+                    opt(j.limits.velocity, &format!("{u}/s")),
+                    opt(j.limits.acceleration, &format!("{u}/s^2")),
+                    opt(j.limits.effort, j.kind.effort_unit()),
                     fmt_num(chain.link_inertial(i).map_or(0.0, |l| l.mass), 5),
                 ]);
             }

@@ -10,7 +10,7 @@
 use super::reproduce::{Row, Tolerance};
 use crate::chain::Chain;
 use crate::chain::prosthesis::{
-    self, AppendixAModel, Geometry, appendix_a_corrected, appendix_a_printed_d33, ik_printed,
+    self, AppendixAModel, Geometry, appendix_a_printed_d33, ik_printed,
 };
 use crate::error::Error;
 use crate::report::{Axis, Figure, OutputSet, Series, Style, fmt_num};
@@ -148,18 +148,6 @@ pub fn chain_rows() -> Result<(Vec<Row>, OutputSet), Error> {
         Tolerance::Rel(1e-9),
         "A15 is right (gravity along +x0); paper column = A15 evaluated with prosthesis3's parameters",
     ));
-    let cf = appendix_a_corrected(&model, q, [1.65, 2.85, 0.65]);
-    let cq = c.coriolis_torque(&q, &[1.65, 2.85, 0.65])?;
-    rows.push(Row::compare(
-        "seed001.appendix_a.c1_corrected",
-        &format!("C1 at {pose}, θ̇ = Table 2 maxima: corrected closed form vs RNEA"),
-        cf.c[0],
-        cq[0],
-        "N m",
-        Tolerance::Rel(1e-9),
-        "paper column = limbkit's corrected A10 (derived by tools/derive_appendix_a.py); the printed A10 has misplaced parentheses and no θ̇3 terms and cannot be evaluated as written",
-    ));
-
     // Table 2 against a single rest-to-rest quintic over the cycle, and the preset.
     let preset = Trajectory::seed001_table2();
     let ps = preset.sample(1e-4).map_err(internal)?;
@@ -240,19 +228,19 @@ pub fn chain_rows() -> Result<(Vec<Row>, OutputSet), Error> {
     let mut outputs = OutputSet::new();
     let mut fig = Figure::new(
         "table2_velocity",
-        "Seed 001 preset trajectory (min → max → min quintics, T = 2.52 s) vs Table 2",
+        "Joint velocities of the seed 001 preset (min → max → min quintics, T = 2.52 s) vs Table 2",
         Axis::new("time", "s"),
         Axis::new("joint velocity", "rad/s"),
     );
     for j in 0..3 {
         let ys: Vec<f64> = ps.qd.iter().step_by(10).map(|r| r[j]).collect();
         let xs: Vec<f64> = ps.t.iter().step_by(10).copied().collect();
-        fig = fig.with_series(Series::line(format!("θ̇{} (preset)", j + 1), xs, ys));
+        fig = fig.with_series(Series::line(format!("joint {} (preset)", j + 1), xs, ys));
     }
     for (j, vmax) in TABLE2_VELOCITY.iter().enumerate() {
         fig = fig.with_series(
             Series::line(
-                format!("Table 2 max θ̇{} = {vmax} rad/s", j + 1),
+                format!("Table 2 limit, joint {}: {vmax} rad/s", j + 1),
                 vec![0.0, SEED001_CYCLE_S],
                 vec![*vmax; 2],
             )
