@@ -174,6 +174,20 @@ pub(crate) fn print_table(t: &limbkit::report::Table) {
     for r in &t.rows {
         ct.add_row(r);
     }
+    // Never wrap the first column (row identifiers such as reproduce ids) mid-word; the
+    // boundary counts the two padding spaces.
+    let first = t
+        .rows
+        .iter()
+        .filter_map(|r| r.first())
+        .map(|s| s.chars().count())
+        .max();
+    if let (Some(w), Some(col)) = (first, ct.column_mut(0)) {
+        let w = u16::try_from(w + 2).unwrap_or(u16::MAX);
+        col.set_constraint(comfy_table::ColumnConstraint::LowerBoundary(
+            comfy_table::Width::Fixed(w),
+        ));
+    }
     println!("{ct}");
 }
 
