@@ -8,6 +8,19 @@
 //! the thread's CPU time (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)` via the `cpu-time` crate),
 //! which stays meaningful when other processes load the machine: time the thread spends
 //! descheduled is not counted.
+//!
+//! Past figures (medians, 2-core shared dev machine, load average ~3, 2026-12-12):
+//!
+//! | model | clock | fk_end | jacobian | rnea | mass_matrix | forward_dynamics | torque_by_link |
+//! |---|---|---|---|---|---|---|---|
+//! | prosthesis3 | cpu | 78 ns | 123 ns | 153 ns | 188 ns | 410 ns | 199 ns |
+//! | prosthesis3 | wall | 87 ns | 119 ns | 157 ns | 205 ns | 562 ns | 217 ns |
+//! | puma560 | cpu | 153 ns | 183 ns | 292 ns | 375 ns | 818 ns | 377 ns |
+//! | puma560 | wall | 171 ns | 231 ns | 352 ns | 484 ns | 986 ns | 452 ns |
+//!
+//! Same machine and run: Pinocchio 4.1 `pin.rnea` called from Python takes 816 ns
+//! (prosthesis3) and 1360 ns (Puma 560, loaded from limbkit's exported URDF) CPU time per call,
+//! Python binding overhead included.
 
 use std::hint::black_box;
 use std::time::Duration;
