@@ -298,3 +298,67 @@ impl Chain {
         ))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A pendulum about the y axis hanging from a fixed mount 1 m up, with a bob on a fixed
+    /// joint and a tip frame: every URDF feature the reader folds (fixed joints before, between
+    /// and after, an inertial origin with rpy, a non-z axis).
+    const PENDULUM: &str = r#"<robot name="pendulum">
+  <link name="world"/>
+  <link name="mount"><inertial><mass value="5"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <link name="arm">
+    <inertial>
+      <origin xyz="0 0 -0.25" rpy="0.3 -0.2 0.9"/>
+      <mass value="1"/>
+      <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>
+    </inertial>
+  </link>
+  <link name="bob"><inertial><mass value="2"/><inertia ixx="0.002" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.002"/></inertial></link>
+  <link name="tip"/>
+  <joint name="fix_mount" type="fixed"><parent link="world"/><child link="mount"/><origin xyz="0 0 1"/></joint>
+  <joint name="swing" type="continuous"><parent link="mount"/><child link="arm"/><axis xyz="0 1 0"/></joint>
+  <joint name="fix_bob" type="fixed"><parent link="arm"/><child link="bob"/><origin xyz="0 0 -0.5"/></joint>
+  <joint name="fix_tip" type="fixed"><parent link="bob"/><child link="tip"/><origin xyz="0 0 -0.1"/></joint>
+</robot>"#;
+
+    #[test]
+    fn pendulum_by_hand() {
+        let g = 9.81;
+        let c = Chain::from_urdf_str(PENDULUM, [0.0, 0.0, -g]).unwrap();
+        assert_eq!(c.dof(), 1);
+        assert_eq!(c.joints()[0].limits.position, None, "continuous joint");
+        let q: f64 = 0.7;
+        // The tip is 0.6 m below the axis: Ry(q) · (0, 0, −0.6) = (−0.6 sin q, 0, −0.6 cos q).
+        let t = c.end_pose(&[q]).unwrap().translation;
+        assert!((t.x + 0.6 * q.sin()).abs() < 1e-15);
+        assert!((t.z - (1.0 - 0.6 * q.cos())).abs() < 1e-15);
+        // The mount's 5 kg is ground; arm COM 0.25 m and bob 0.5 m from the axis.
+        let gq = c.gravity_torque(&[q]).unwrap();
+        assert!((gq[0] - g * q.sin() * (1.0 * 0.25 + 2.0 * 0.5)).abs() < 1e-12);
+        let m = c.mass_matrix(&[q]).unwrap();
+        let want = 1.0 * 0.25 * 0.25 + 2.0 * 0.5 * 0.5 + 0.01 + 0.002;
+        assert!((m[(0, 0)] - want).abs() < 1e-14, "{}", m[(0, 0)]);
+        // The frame of the arm link is the URDF child frame (its y axis stays the joint axis).
+        let f = c.frames(&[q]).unwrap()[0];
+        assert!((f.rotation.column(1) - Vector3::y()).norm() < 1e-15);
+        assert!((c.total_mass() - 3.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn trees_and_unsupported_joints_are_refused() {
+        let tree = PENDULUM.replace(
+            "<link name=\"tip\"/>",
+            "<link name=\"tip\"/><link name=\"other\"/><joint name=\"j2\" type=\"fixed\"><parent link=\"arm\"/><child link=\"other\"/></joint>",
+        );
+        let e = Chain::from_urdf_str(&tree, [0.0; 3]).unwrap_err();
+        assert!(e.to_string().contains("serial"), "{e}");
+        let floating = PENDULUM.replace("type=\"continuous\"", "type=\"floating\"");
+        let e = Chain::from_urdf_str(&floating, [0.0; 3]).unwrap_err();
+        assert!(e.to_string().contains("Floating"), "{e}");
+        let e = Chain::from_urdf_str("<robot", [0.0; 3]).unwrap_err();
+        assert!(matches!(e, ChainError::Urdf { .. }));
+    }
+}
