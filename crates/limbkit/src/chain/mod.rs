@@ -20,7 +20,7 @@
 //!   branch ([`prosthesis::ik`]; the printed equations are wrong, ERRATA.md "Kinematics") and a
 //!   damped-least-squares solver with joint limits for any chain ([`ik`]).
 //!
-//! Models come from a DH study file ([`file`]), a URDF ([`urdf`]) or a built-in
+//! Models come from a DH study file ([`mod@file`]), a URDF ([`urdf`]) or a built-in
 //! ([`Chain::builtin`]: `prosthesis3`, seed 001 Table 1 with lengths and inertias the paper does
 //! not give; `puma560`, Corke's Puma 560).
 //!
