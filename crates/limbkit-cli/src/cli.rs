@@ -14,7 +14,7 @@ use limbkit::study::StudySource;
 #[derive(Debug, Parser)]
 #[command(name = "limbkit", version, about = "limbkit: design, simulate and optimise powered prosthetic legs", long_about = None)]
 #[command(
-    after_help = "Not yet built (planned, see ARCHITECTURE.md): chain, fourbar, knee, leg.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
+    after_help = "Not yet built (planned, see ARCHITECTURE.md): fourbar, knee, leg.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
 )]
 pub(crate) struct Cli {
     /// Hide progress bars.
@@ -37,6 +37,8 @@ pub(crate) enum Command {
     Cycloid(crate::cmd::cycloid::CycloidArgs),
     /// Particle swarm optimisation: benchmarks on test functions and engineering problems.
     Optimize(crate::cmd::optimize::OptimizeArgs),
+    /// Serial-chain kinematics, dynamics and stiffness of a DH/URDF model (seed 001 Section 2).
+    Chain(crate::cmd::chain::ChainArgs),
 }
 
 /// Arguments of `limbkit reproduce`.
@@ -177,6 +179,20 @@ pub(crate) fn print_table(t: &limbkit::report::Table) {
     }
     for r in &t.rows {
         ct.add_row(r);
+    }
+    // Never wrap the first column (row identifiers such as reproduce ids) mid-word; the
+    // boundary counts the two padding spaces.
+    let first = t
+        .rows
+        .iter()
+        .filter_map(|r| r.first())
+        .map(|s| s.chars().count())
+        .max();
+    if let (Some(w), Some(col)) = (first, ct.column_mut(0)) {
+        let w = u16::try_from(w + 2).unwrap_or(u16::MAX);
+        col.set_constraint(comfy_table::ColumnConstraint::LowerBoundary(
+            comfy_table::Width::Fixed(w),
+        ));
     }
     println!("{ct}");
 }

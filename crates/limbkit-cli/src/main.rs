@@ -13,6 +13,12 @@ use clap::Parser;
 fn main() -> ExitCode {
     // A panic is a bug in limbkit, never the user's fault: report it briefly and exit 1.
     std::panic::set_hook(Box::new(|info| {
+        // `println!` panics when stdout is a closed pipe (`limbkit ... | head`): that is the
+        // reader's choice, not an error.
+        let msg = info.to_string();
+        if msg.contains("failed printing to stdout") && msg.contains("Broken pipe") {
+            std::process::exit(0);
+        }
         eprintln!("limbkit: internal error (please report): {info}");
         std::process::exit(1);
     }));

@@ -6,6 +6,7 @@
 //! (exit code 1). Outcomes such as "the optimizer stopped at its generation limit" are not errors;
 //! they are status enums in the modules that produce them.
 
+use crate::chain::ChainError;
 use crate::gait::GaitError;
 use crate::mechanism::cycloid::CycloidError;
 use crate::optimize::OptimizeError;
@@ -67,6 +68,10 @@ pub enum Error {
     /// An optimiser setting, design space or search request is invalid.
     #[error(transparent)]
     Optimize(#[from] OptimizeError),
+    /// A serial-chain model or evaluation failed (bad model, wrong vector length, unreachable
+    /// IK target, bad URDF).
+    #[error(transparent)]
+    Chain(#[from] ChainError),
     /// Something that should not happen did: a bug in limbkit, not in the input.
     #[error("internal error: {0}")]
     Internal(String),
@@ -81,6 +86,7 @@ impl Error {
             Error::Optimize(_) => true,
             Error::Output(e) => e.is_input_error(),
             Error::Cycloid(e) => e.is_input_error(),
+            Error::Chain(e) => e.is_input_error(),
             Error::Internal(_) => false,
         }
     }

@@ -1,6 +1,7 @@
 //! One module per subcommand; each parses nothing itself and calls the library.
 
 mod battery;
+pub(crate) mod chain;
 pub(crate) mod cycloid;
 pub(crate) mod gait;
 pub(crate) mod optimize;
@@ -16,5 +17,6 @@ pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
         Command::Gait(a) => gait::run(&a),
         Command::Cycloid(a) => cycloid::run(&a),
         Command::Optimize(a) => optimize::run(&a, cli.quiet),
+        Command::Chain(a) => chain::run(&a),
     }
 }

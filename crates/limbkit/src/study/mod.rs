@@ -6,9 +6,11 @@
 //!
 //! * [`battery`]: battery runtime and steps per charge (seed 001 Section 8, Table 7).
 //! * [`cycloid`]: a cycloidal disc: validation, loads, efficiency, CAD (seed 000 Table 4).
+//! * [`chain`]: reproduction rows of seed 001 Section 2 (IK, dynamics and Table 2 errata).
 //! * [`reproduce`]: runs every built-in paper study and compares with the printed values.
 
 pub mod battery;
+pub mod chain;
 pub mod cycloid;
 pub mod file;
 pub mod reproduce;
