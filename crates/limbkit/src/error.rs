@@ -9,6 +9,7 @@
 use crate::chain::ChainError;
 use crate::gait::GaitError;
 use crate::mechanism::cycloid::CycloidError;
+use crate::mechanism::drivetrain::DrivetrainError;
 use crate::optimize::OptimizeError;
 use crate::report::output::OutputError;
 use crate::study::file::StudyFileError;
@@ -72,6 +73,9 @@ pub enum Error {
     /// IK target, bad URDF).
     #[error(transparent)]
     Chain(#[from] ChainError),
+    /// A drivetrain could not be built or evaluated.
+    #[error(transparent)]
+    Drivetrain(#[from] DrivetrainError),
     /// Something that should not happen did: a bug in limbkit, not in the input.
     #[error("internal error: {0}")]
     Internal(String),
@@ -87,6 +91,7 @@ impl Error {
             Error::Output(e) => e.is_input_error(),
             Error::Cycloid(e) => e.is_input_error(),
             Error::Chain(e) => e.is_input_error(),
+            Error::Drivetrain(e) => e.is_input_error(),
             Error::Internal(_) => false,
         }
     }
