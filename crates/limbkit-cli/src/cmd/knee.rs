@@ -1,0 +1,102 @@
+//! `limbkit knee study`: seed 000 end to end (gait target → four-bar synthesis → cycloid →
+//! torque chain → demand check → report and CAD files).
+
+use std::path::{Path, PathBuf};
+
+use clap::{Args, Subcommand};
+use limbkit::study::knee;
+
+use crate::cli::{Bar, CliError, Format, OutputArgs, print_table, study_source};
+
+/// Arguments of `limbkit knee`.
+#[derive(Debug, Args)]
+pub(crate) struct KneeArgs {
+    #[command(subcommand)]
+    pub command: KneeCommand,
+}
+
+/// The `knee` subcommands.
+#[derive(Debug, Subcommand)]
+pub(crate) enum KneeCommand {
+    /// The whole knee design: gait target, four-bar synthesis (PSO), cycloid design and
+    /// validation, torque chain, demand against capability over the gait cycle, the paper's
+    /// Tables 4–5 evaluated beside it, report and CAD files.
+    #[command(
+        after_help = "Without a study file the built-in seed 000 case runs (Schwartz 2008 free-speed knee curve, 120 kg, the corrected cycloid e = 1.4 mm).\nA gait file of your own replaces the target: set [gait] file = \"walk.csv\" (relative to the study file) with the options of `limbkit gait summarize` (markers, heel_strike, side, lowpass, columns, ...).\nWith --out, the disc's CAD files are written only for a valid disc unless --force (which also replaces a non-empty DIR).\nExample: limbkit knee study --print-default > my_knee.toml; limbkit knee study my_knee.toml --out knee/"
+    )]
+    Study(StudyArgs),
+}
+
+/// Arguments of `limbkit knee study`.
+#[derive(Debug, Args)]
+pub(crate) struct StudyArgs {
+    /// Study file (TOML). Without it, the built-in seed 000 case.
+    pub study: Option<PathBuf>,
+    /// Print the built-in study file and exit.
+    #[arg(long)]
+    pub print_default: bool,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+pub(crate) fn run(args: &KneeArgs, quiet: bool) -> Result<(), CliError> {
+    match &args.command {
+        KneeCommand::Study(a) => study(a, quiet),
+    }
+}
+
+/// Reads `[gait] file`, relative to the study file's directory.
+fn gait_bytes(study_path: Option<&Path>, file: &str) -> Result<Vec<u8>, CliError> {
+    let p = Path::new(file);
+    let path = match study_path.and_then(Path::parent) {
+        Some(dir) if p.is_relative() => dir.join(p),
+        _ => p.to_path_buf(),
+    };
+    std::fs::read(&path).map_err(|e| {
+        CliError::Input(format!(
+            "gait.file: cannot read {}: {e}",
+            path.display()
+        ))
+    })
+}
+
+fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
+    if args.print_default {
+        print!("{}", knee::DEFAULT_STUDY);
+        return Ok(());
+    }
+    let src = study_source(args.study.as_deref(), "knee", knee::DEFAULT_STUDY)?;
+    let study = knee::load(&src)?;
+    let bytes = study
+        .gait
+        .file
+        .as_deref()
+        .map(|f| gait_bytes(args.study.as_deref(), f))
+        .transpose()?;
+    args.output.precheck()?;
+    let out = knee::run(&study, bytes.as_deref(), &Bar::new(quiet))?;
+    if args.output.out.is_some() {
+        let files = out.outputs(&src, args.output.force)?;
+        args.output.write(&files)?;
+    }
+    match args.output.format {
+        Format::Json => args.output.print_json(&out)?,
+        Format::Table => {
+            println!(
+                "knee study: {} — designed knee {}; the paper's Tables 4–5 {}",
+                src.name, out.design.check.verdict, out.paper.check.check.verdict
+            );
+            print_table(&out.summary_table());
+            print_table(&out.design_phase_table());
+            for r in &out.design.check.reasons {
+                println!("designed knee: {r}");
+            }
+            println!("the paper's design (Tables 4 and 5):");
+            print_table(&out.paper_table());
+            for f in &out.paper.failures {
+                println!("- {f}");
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,55 @@
+//! The knee study with no arguments (`limbkit knee study`): the whole pipeline (gait target,
+//! 10 PSO runs of the four-bar synthesis, cycloid, chain, demand check, the paper's design), and
+//! the same with every output file rendered (`--out`), plus the drivetrain's cycle check alone.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use limbkit::mechanism::drivetrain::check::{CycleSample, SamplePose, check};
+use limbkit::mechanism::drivetrain::{Drivetrain, PERRY_PHASES};
+use limbkit::progress::NoProgress;
+use limbkit::study::StudySource;
+use limbkit::study::knee;
+use std::hint::black_box;
+use std::time::Duration;
+
+fn bench(c: &mut Criterion) {
+    let src = StudySource::builtin("knee", knee::DEFAULT_STUDY);
+    let study = knee::load(&src).expect("default study parses");
+    let mut g = c.benchmark_group("knee");
+    g.sample_size(10).measurement_time(Duration::from_secs(20));
+    g.bench_function("knee_study_default_run", |b| {
+        b.iter(|| knee::run(black_box(&study), None, &NoProgress).expect("runs"))
+    });
+    g.bench_function("knee_study_default_run_and_outputs", |b| {
+        b.iter(|| {
+            let out = knee::run(black_box(&study), None, &NoProgress).expect("runs");
+            out.outputs(&src, false).expect("outputs")
+        })
+    });
+    g.finish();
+
+    let dt = Drivetrain::al_kouzbary_2022();
+    let samples: Vec<CycleSample> = (0..100)
+        .map(|k| {
+            let p = f64::from(k) / 100.0;
+            CycleSample {
+                phase: p,
+                joint_torque_n_m: 60.0 * (std::f64::consts::TAU * p).sin(),
+                motor_speed_rad_s: -250.0,
+                pose: SamplePose::Linkage {
+                    velocity_ratio: 0.2 + 0.5 * (std::f64::consts::TAU * p).cos(),
+                },
+            }
+        })
+        .collect();
+    c.bench_function("drivetrain_cycle_check_100", |b| {
+        b.iter(|| check(black_box(&dt), &samples, &PERRY_PHASES).expect("checks"))
+    });
+}
+
+// No criterion plots: plotters here is built with `ab_glyph`, whose text needs a registered font.
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = bench
+}
+criterion_main!(benches);

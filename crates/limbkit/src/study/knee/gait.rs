@@ -1,0 +1,431 @@
+//! The knee study's gait input: the target knee curve (built-in or a user's file, read by the
+//! [`crate::gait`] pipeline from bytes the caller supplies) and the knee moment demand over the
+//! cycle, scaled by body mass.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, InvalidInput};
+use crate::gait::builtin;
+use crate::gait::read::{self, Format, Input, ReadOptions};
+use crate::gait::summary::{self, AnalysisOptions, ColumnSpec, DesignTargets, GaitSummary};
+use crate::gait::{GaitError, Side};
+use crate::units::{Frequency, Mass, Time};
+
+/// `[gait]` of the knee study file: a built-in target, or a gait file with the options of
+/// `limbkit gait summarize`.
+#[derive(Debug, Clone, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct GaitSection {
+    /// `"schwartz2008-free"` (Schwartz et al. 2008 normative curves, free speed) or
+    /// `"treadmill"` (the CSU-HMC treadmill recording, with measured knee moments).
+    #[serde(default)]
+    pub builtin: Option<String>,
+    /// A gait file (CSV/TSV/text, C3D, OpenSim .mot/.sto or a normative table). A relative path
+    /// is relative to the study file; the caller reads it and passes its bytes.
+    #[serde(default)]
+    pub file: Option<String>,
+    /// File type when the extension does not say: csv, tsv, txt, c3d, mot, normative.
+    #[serde(default)]
+    pub input_format: Option<String>,
+    /// Name of the time column.
+    #[serde(default)]
+    pub time_column: Option<String>,
+    /// Columns, as `--column` of `limbkit gait summarize` (`"knee=knee_flexion:deg"`).
+    #[serde(default)]
+    pub columns: Vec<String>,
+    /// Marker spec, as `--markers` (`"leg2d,unit=m"`).
+    #[serde(default)]
+    pub markers: Option<String>,
+    /// Heel-strike method, as `--heel-strike` (`"force:FP2.ForY>20N"`).
+    #[serde(default)]
+    pub heel_strike: Option<String>,
+    /// The leg: `right` (default) or `left`.
+    #[serde(default)]
+    pub side: Option<String>,
+    /// Zero-phase low-pass cutoff (none unless given).
+    #[serde(default)]
+    pub lowpass: Option<Frequency>,
+    /// Longest gap filled by interpolation (default 0.1 s).
+    #[serde(default)]
+    pub max_gap: Option<Time>,
+    /// Points of a normalised stride (default 101).
+    #[serde(default)]
+    pub points: Option<usize>,
+    /// Gait-cycle duration for a normative table's angular speed (default 1.2 s).
+    #[serde(default)]
+    pub cycle_time: Option<Time>,
+}
+
+/// Which knee moment curve sets the torque demand.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum MomentChoice {
+    /// The gait input's own knee moments if it has them, else the built-in treadmill curve.
+    #[default]
+    Auto,
+    /// The gait input's own knee moments (an error if it has none).
+    Gait,
+    /// The built-in CSU-HMC treadmill knee moments per kg (Winter 2-D inverse dynamics).
+    Treadmill,
+}
+
+/// `[demand]` of the knee study file.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct DemandSection {
+    /// The user's body mass.
+    pub body_mass: Mass,
+    /// Which knee moment curve (default `auto`).
+    #[serde(default)]
+    pub knee_moment: MomentChoice,
+}
+
+/// A knee moment curve per kg of body mass over one gait cycle (flexion moment positive).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MomentCurve {
+    /// Where it comes from.
+    pub source: String,
+    /// Gait-cycle percentages 0 … 100.
+    pub pct: Vec<f64>,
+    /// Moment per kg at each (N·m/kg).
+    pub n_m_per_kg: Vec<f64>,
+}
+
+impl MomentCurve {
+    /// The moment per kg at gait phase `phase` (taken modulo 1), linear between grid points.
+    pub fn at_phase(&self, phase: f64) -> f64 {
+        let n = self.pct.len().min(self.n_m_per_kg.len());
+        if n == 0 {
+            return 0.0;
+        }
+        if n == 1 {
+            return self.n_m_per_kg[0];
+        }
+        let p = phase.rem_euclid(1.0) * 100.0;
+        let k = self.pct.partition_point(|&q| q <= p).clamp(1, n - 1);
+        let (a, b) = (self.pct[k - 1], self.pct[k]);
+        if b <= a {
+            return self.n_m_per_kg[k - 1];
+        }
+        let f = ((p - a) / (b - a)).clamp(0.0, 1.0);
+        self.n_m_per_kg[k - 1] + f * (self.n_m_per_kg[k] - self.n_m_per_kg[k - 1])
+    }
+
+    /// Largest |moment| per kg (N·m/kg).
+    pub fn peak_abs(&self) -> f64 {
+        self.n_m_per_kg.iter().fold(0.0, |m: f64, v| m.max(v.abs()))
+    }
+}
+
+/// The gait input as used by the study.
+#[derive(Debug, Clone)]
+pub struct GaitInput {
+    /// The design targets (knee curve, speed, moment demand per kg).
+    pub targets: DesignTargets,
+    /// The input's own knee moment curve, if it has one.
+    pub own_moments: Option<MomentCurve>,
+    /// The gait summary, for a recording.
+    pub summary: Option<GaitSummary>,
+    /// What was read (`built-in Schwartz 2008 free speed`, a file name).
+    pub label: String,
+}
+
+fn moment_curve(s: &GaitSummary, source: &str) -> Option<MomentCurve> {
+    let c = s.curves.get("knee_moment")?;
+    Some(MomentCurve {
+        source: source.to_string(),
+        pct: s.curves.pct.clone(),
+        n_m_per_kg: c.mean.clone(),
+    })
+}
+
+/// The built-in treadmill knee moment curve per kg (CSU-HMC data, 2 strides, the package's
+/// inverse dynamics).
+///
+/// # Errors
+/// Only if the compiled-in data were corrupt (tested not to be).
+pub fn treadmill_moments() -> Result<MomentCurve, Error> {
+    let s = builtin::treadmill_summary()?;
+    moment_curve(
+        &s,
+        &format!(
+            "built-in CSU-HMC treadmill recording ({} strides, one adult, measured knee moments per kg)",
+            s.n_strides
+        ),
+    )
+    .ok_or_else(|| Error::Internal("built-in treadmill data lacks knee moments".into()))
+}
+
+const FILE_ONLY: [&str; 9] = [
+    "input_format",
+    "time_column",
+    "columns",
+    "markers",
+    "heel_strike",
+    "side",
+    "lowpass",
+    "max_gap",
+    "points",
+];
+
+impl GaitSection {
+    fn file_options_given(&self) -> Vec<&'static str> {
+        let given = [
+            self.input_format.is_some(),
+            self.time_column.is_some(),
+            !self.columns.is_empty(),
+            self.markers.is_some(),
+            self.heel_strike.is_some(),
+            self.side.is_some(),
+            self.lowpass.is_some(),
+            self.max_gap.is_some(),
+            self.points.is_some(),
+        ];
+        FILE_ONLY
+            .iter()
+            .zip(given)
+            .filter(|(_, g)| *g)
+            .map(|(n, _)| *n)
+            .collect()
+    }
+
+    /// Loads the gait input. `file_bytes` are the contents of [`GaitSection::file`] (the caller
+    /// reads the file; the library does no I/O).
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] for neither or both of `builtin` and `file`, an unknown built-in,
+    /// file options with a built-in, or a file without its bytes; [`Error::Gait`] for anything
+    /// the gait pipeline refuses.
+    pub fn load(&self, file_bytes: Option<&[u8]>) -> Result<GaitInput, Error> {
+        let bad = |field: &str, value: &str, reason: &str| {
+            Error::Invalid(InvalidInput::new(format!("gait.{field}"), value, reason))
+        };
+        let cycle_time = self.cycle_time.map(Time::si);
+        match (&self.builtin, &self.file) {
+            (Some(_), Some(_)) | (None, None) => Err(bad(
+                "builtin",
+                self.builtin.as_deref().unwrap_or("(none)"),
+                "give exactly one of gait.builtin (\"schwartz2008-free\" or \"treadmill\") and gait.file",
+            )),
+            (Some(name), None) => {
+                if let Some(opt) = self.file_options_given().first() {
+                    return Err(bad(
+                        opt,
+                        "(given)",
+                        "applies to gait.file only, not to a built-in target",
+                    ));
+                }
+                match name.as_str() {
+                    "schwartz2008-free" => Ok(GaitInput {
+                        targets: builtin::schwartz2008_free_targets(cycle_time)?,
+                        own_moments: None,
+                        summary: None,
+                        label: "built-in Schwartz et al. 2008 normative knee curve, free speed"
+                            .into(),
+                    }),
+                    "treadmill" => {
+                        if self.cycle_time.is_some() {
+                            return Err(bad(
+                                "cycle_time",
+                                "(given)",
+                                "the treadmill recording has its own stride time",
+                            ));
+                        }
+                        let s = builtin::treadmill_summary()?;
+                        let own = moment_curve(&s, &s.source);
+                        Ok(GaitInput {
+                            targets: s.design_targets.clone(),
+                            own_moments: own,
+                            summary: Some(s),
+                            label: "built-in CSU-HMC treadmill recording".into(),
+                        })
+                    }
+                    other => Err(bad(
+                        "builtin",
+                        other,
+                        "unknown built-in target; use \"schwartz2008-free\" or \"treadmill\"",
+                    )),
+                }
+            }
+            (None, Some(path)) => {
+                let bytes = file_bytes.ok_or_else(|| {
+                    bad(
+                        "file",
+                        path,
+                        "the file's contents were not supplied (the caller reads the file)",
+                    )
+                })?;
+                self.load_file(path, bytes, cycle_time)
+            }
+        }
+    }
+
+    fn load_file(
+        &self,
+        path: &str,
+        bytes: &[u8],
+        cycle_time: Option<f64>,
+    ) -> Result<GaitInput, Error> {
+        let format = self
+            .input_format
+            .as_deref()
+            .map(Format::parse)
+            .transpose()?;
+        let columns = self
+            .columns
+            .iter()
+            .map(|c| c.parse::<ColumnSpec>())
+            .collect::<Result<Vec<_>, GaitError>>()?;
+        let ropts = ReadOptions {
+            time_column: self.time_column.clone(),
+        };
+        let input = read::read(bytes, path, format, &ropts)?;
+        let s = match input {
+            Input::Recording(rec) => {
+                let mut opts = AnalysisOptions {
+                    side: self.side.as_deref().unwrap_or("right").parse::<Side>()?,
+                    columns,
+                    markers: self.markers.as_deref().map(str::parse).transpose()?,
+                    heel_strike: self.heel_strike.as_deref().map(str::parse).transpose()?,
+                    lowpass: self
+                        .lowpass
+                        .map(|f| crate::gait::filter::LowPass { cutoff_hz: f.si() }),
+                    n_points: self.points.unwrap_or(101),
+                    ..AnalysisOptions::default()
+                };
+                if let Some(g) = self.max_gap {
+                    if !(g.si() >= 0.0) {
+                        return Err(Error::Invalid(InvalidInput::new(
+                            "gait.max_gap",
+                            format!("{} s", g.si()),
+                            "must not be negative",
+                        )));
+                    }
+                    opts.bounds.max_gap_s = g.si();
+                }
+                summary::analyze(&rec, &opts)?
+            }
+            Input::Normative(table) => {
+                let group = summary::normative_group(&table, &columns)?;
+                GaitSummary::from_normative(&table, &group, cycle_time)?
+            }
+        };
+        let own = moment_curve(&s, &format!("{path} (knee moments in the file)"));
+        Ok(GaitInput {
+            targets: s.design_targets.clone(),
+            own_moments: own,
+            summary: Some(s),
+            label: path.to_string(),
+        })
+    }
+}
+
+impl DemandSection {
+    /// The knee moment curve per kg this section asks for.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] for `knee_moment = "gait"` with a gait input without moments, or a
+    /// body mass that is not positive.
+    pub fn moment_curve(&self, gait: &GaitInput) -> Result<MomentCurve, Error> {
+        let m = self.body_mass.si();
+        if !(m.is_finite() && m > 0.0) {
+            return Err(Error::Invalid(InvalidInput::new(
+                "demand.body_mass",
+                format!("{m} kg"),
+                "must be positive",
+            )));
+        }
+        match (self.knee_moment, &gait.own_moments) {
+            (MomentChoice::Treadmill, _) | (MomentChoice::Auto, None) => treadmill_moments(),
+            (MomentChoice::Gait | MomentChoice::Auto, Some(c)) => Ok(c.clone()),
+            (MomentChoice::Gait, None) => Err(Error::Invalid(InvalidInput::new(
+                "demand.knee_moment",
+                "gait",
+                &format!(
+                    "{} has no knee moments; give a knee_moment column (gait.columns) or use \"treadmill\" or \"auto\"",
+                    gait.label
+                ),
+            ))),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn builtin_targets_and_moments() {
+        let s = GaitSection {
+            builtin: Some("schwartz2008-free".into()),
+            ..GaitSection::default()
+        };
+        let g = s.load(None).unwrap();
+        assert!(g.own_moments.is_none());
+        assert_eq!(g.targets.cycle_time_s(), Some(builtin::DEFAULT_CYCLE_TIME_S));
+        let d = DemandSection {
+            body_mass: Mass::from_si(120.0),
+            knee_moment: MomentChoice::Auto,
+        };
+        let c = d.moment_curve(&g).unwrap();
+        assert!(c.source.contains("treadmill"));
+        // The shipped moment table (refresults_leg2d_velocities_moments.csv) peaks at
+        // −0.637 N·m/kg over its samples; the stride mean cannot exceed that.
+        assert!(c.peak_abs() > 0.3 && c.peak_abs() <= 0.637, "{}", c.peak_abs());
+        let err = DemandSection {
+            knee_moment: MomentChoice::Gait,
+            ..d.clone()
+        }
+        .moment_curve(&g)
+        .unwrap_err();
+        assert!(err.is_input_error() && err.to_string().contains("no knee moments"));
+        // Periodic interpolation: phase 1 is phase 0.
+        assert_eq!(c.at_phase(1.0), c.at_phase(0.0));
+    }
+
+    #[test]
+    fn a_users_file_replaces_the_target() {
+        let s = GaitSection {
+            file: Some("schwartz.csv".into()),
+            input_format: Some("normative".into()),
+            cycle_time: Some(Time::from_si(1.0)),
+            ..GaitSection::default()
+        };
+        let g = s
+            .load(Some(builtin::SCHWARTZ2008_CSV.as_bytes()))
+            .unwrap();
+        assert_eq!(g.label, "schwartz.csv");
+        assert_eq!(g.targets.cycle_time_s(), Some(1.0));
+        let e = s.load(None).unwrap_err();
+        assert!(e.is_input_error() && e.to_string().contains("not supplied"));
+    }
+
+    #[test]
+    fn section_errors() {
+        let e = GaitSection::default().load(None).unwrap_err();
+        assert!(e.to_string().contains("exactly one"));
+        let e = GaitSection {
+            builtin: Some("moon".into()),
+            ..GaitSection::default()
+        }
+        .load(None)
+        .unwrap_err();
+        assert!(e.is_input_error() && e.to_string().contains("moon"));
+        let e = GaitSection {
+            builtin: Some("treadmill".into()),
+            markers: Some("leg2d".into()),
+            ..GaitSection::default()
+        }
+        .load(None)
+        .unwrap_err();
+        assert!(e.to_string().contains("gait.markers"));
+        let e = GaitSection {
+            file: Some("x.csv".into()),
+            side: Some("middle".into()),
+            ..GaitSection::default()
+        }
+        .load(Some(b"time,knee\n0,1\n"))
+        .unwrap_err();
+        assert!(e.is_input_error());
+    }
+}

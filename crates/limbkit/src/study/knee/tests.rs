@@ -1,0 +1,225 @@
+//! Tests of the knee study against hand calculations, ERRATA.md's figures, finite differences
+//! and conservation checks.
+
+use super::*;
+use crate::mechanism::drivetrain::Verdict;
+use crate::progress::NoProgress;
+
+fn src(text: &str) -> StudySource {
+    StudySource::new("test.toml", text)
+}
+
+/// The default study with a smaller PSO budget (the science is the same; the fit is coarser).
+fn light() -> String {
+    DEFAULT_STUDY
+        .replace("generations = 100", "generations = 40")
+        .replace("repeats = 10", "repeats = 2")
+}
+
+fn run_text(text: &str) -> KneeOutcome {
+    let s = load(&src(text)).unwrap();
+    run(&s, None, &NoProgress).unwrap()
+}
+
+#[test]
+fn default_study_chain_and_cycloid_by_hand() {
+    let out = run_text(&light());
+    // Crank torque 0.94 × 0.98 × 12 × 0.89 × 4 = 39.354 N·m (ERRATA.md, torque chain).
+    let hand = 0.94 * 0.98 * 12.0 * 0.89 * 4.0;
+    assert!((out.chain.crank_torque_n_m - hand).abs() < 1e-12);
+    // The cycloid's load case is the chain's torque after the cycloid, 9.838 N·m.
+    let l = out.cycloid.load.as_ref().unwrap();
+    assert!((l.output_torque_nm - 0.94 * 0.98 * 12.0 * 0.89).abs() < 1e-12);
+    // The corrected disc: K1 = 0.667 (ERRATA.md item 4), ratio −12.
+    assert!(out.cycloid.validation.valid);
+    assert!((out.cycloid.validation.k1 - 2.0 / 3.0).abs() < 1e-12);
+    assert_eq!(out.cycloid.disc.ratio, -12.0);
+    // The crank turns once per 1.2 s: motor at 48 × 2π/1.2 rad/s = 2400 rpm, reversed.
+    assert!((out.chain.motor_speed_rad_s + 48.0 * TAU / 1.2).abs() < 1e-9);
+    // The belt's efficiency is not in the paper: lossless, and said so.
+    let belt = &out.chain.drivetrain.stages()[1];
+    assert_eq!(belt.efficiency.driving, 1.0);
+    assert!(belt.efficiency.source.contains("assumed"));
+    // Demand = moment per kg × 120 kg.
+    assert!((out.gait.peak_demand_n_m - 120.0 * out.gait.peak_moment_n_m_per_kg).abs() < 1e-9);
+}
+
+#[test]
+fn capability_matches_finite_differences_of_the_linkage() {
+    let out = run_text(&light());
+    let spec = out.synthesis_outcome_spec().clone();
+    let kl = knee_linkage(&out.design.design, &spec).unwrap();
+    let eta = 0.98 * 0.89 * 0.95;
+    let phase0 = out.design.design.phase0_rad;
+    let n = out.design.check.points.len();
+    let mut checked = 0;
+    for (k, p) in out.design.check.points.iter().enumerate() {
+        let Some(op) = &p.operating_point else {
+            continue;
+        };
+        let theta1 = phase0 + spec.crank_direction.sign() * TAU * k as f64 / n as f64;
+        // dq/dθ1 by central differences of the knee angle.
+        let h = 1e-6;
+        let q = |t: f64| kl.state(t).map(|s| s.knee_angle);
+        let (Some(qa), Some(qb)) = (q(theta1 - h), q(theta1 + h)) else {
+            continue;
+        };
+        let v = crate::mechanism::fourbar::wrap_angle(qb - qa) / (2.0 * h);
+        if v.abs() < 1e-3 {
+            continue; // near a toggle the capability is unbounded
+        }
+        // Capability at rest-speed motor model (constant 0.94 N·m): η·T/|g|, g = v/(−48);
+        // driving and back-driving differ by η² — take the direction from the power flow.
+        let g = v / -48.0;
+        let want = match op.power_flow {
+            PowerFlow::BackDriven => 0.94 / (g.abs() * eta),
+            _ => eta * 0.94 / g.abs(),
+        };
+        let got = op.joint_capability_n_m.unwrap();
+        assert!((got - want).abs() < 1e-5 * want, "{got} vs {want} at sample {k}");
+        // Power balance through the chain.
+        let pm = op.motor_torque_n_m * op.motor_speed_rad_s;
+        let pj = op.joint_torque_n_m * op.joint_speed_rad_s;
+        match op.power_flow {
+            PowerFlow::Driving => assert!((pm * eta - pj).abs() < 1e-9 * pj.abs().max(1.0)),
+            PowerFlow::BackDriven => assert!((pj * eta - pm).abs() < 1e-9 * pj.abs().max(1.0)),
+            PowerFlow::Holding => {}
+        }
+        checked += 1;
+    }
+    assert!(checked > n / 2, "{checked} of {n}");
+}
+
+use crate::mechanism::drivetrain::PowerFlow;
+
+#[test]
+fn the_papers_design_fails_as_the_errata_say() {
+    let out = run_text(&light());
+    let p = &out.paper;
+    // ERRATA.md item 4: K1 = 1.905, ρ_min = 0.94 mm < ε.
+    assert!(!p.cycloid.valid);
+    assert!((p.cycloid.k1 - 4.0 * 13.0 / 27.3).abs() < 1e-12);
+    // Item 9: θ2 = 0 is not reachable (θ2 ≤ −7.89° on the plus branch).
+    assert!(!p.stance_pose_reachable);
+    assert!(p.stance_theta2_deg.unwrap() < -7.8);
+    // Table 5: transmission angle 33.2°–103.1°, below 40° somewhere in the cycle.
+    assert!((p.mu_range_deg.0 - 33.2).abs() < 0.05 && (p.mu_range_deg.1 - 103.1).abs() < 0.05);
+    assert!(p.low_transmission_pct > 0.0);
+    // Eq 19: 82.249 N·m; virtual work: 84.63 N·m.
+    assert!((p.eq19_knee_torque_n_m - 82.249).abs() < 5e-4);
+    assert!((p.virtual_work_knee_torque_n_m - 84.63).abs() < 5e-3);
+    let all = p.failures.join("\n");
+    assert!(all.contains("k1_not_below_one") && all.contains("does not close"), "{all}");
+    assert!(all.contains("transmission angle"), "{all}");
+}
+
+#[test]
+fn a_users_gait_file_replaces_the_target() {
+    let text = light().replace(
+        "builtin = \"schwartz2008-free\"\ncycle_time = \"1.2 s\"",
+        "file = \"walk.csv\"\ninput_format = \"normative\"\ncycle_time = \"1 s\"",
+    );
+    let s = load(&src(&text)).unwrap();
+    assert_eq!(s.gait.file.as_deref(), Some("walk.csv"));
+    let e = run(&s, None, &NoProgress).unwrap_err();
+    assert!(e.is_input_error() && e.to_string().contains("not supplied"), "{e}");
+    let bytes = crate::gait::builtin::SCHWARTZ2008_CSV.as_bytes();
+    let out = run(&s, Some(bytes), &NoProgress).unwrap();
+    assert_eq!(out.gait.input, "walk.csv");
+    assert_eq!(out.gait.cycle_time_s, 1.0);
+    // A 1 s cycle: the motor turns at 48 × 2π rad/s.
+    assert!((out.chain.motor_speed_rad_s.abs() - 48.0 * TAU).abs() < 1e-9);
+    // The normative table has no moments: the treadmill curve is used, and said so.
+    assert!(out.gait.moment_source.contains("treadmill"));
+}
+
+#[test]
+fn speed_and_thermal_limits_change_the_verdict() {
+    // The schedule needs 2400 rpm at the motor; a 2000 rpm no-load speed cannot walk.
+    let slow = light().replace(
+        "# no_load_speed = \"3000 rpm\"",
+        "no_load_speed = \"2000 rpm\"",
+    );
+    let out = run_text(&slow);
+    assert_eq!(out.design.check.verdict, Verdict::CannotWalk);
+    assert!(out.design.check.reasons.iter().any(|r| r.contains("no-load")));
+    // A continuous rating of 0.01 N·m is far below any walking RMS.
+    let hot = light().replace(
+        "# continuous_torque = \"0.35 N m\"",
+        "continuous_torque = \"0.01 N m\"",
+    );
+    let out = run_text(&hot);
+    assert_eq!(out.design.check.thermal_ok, Some(false));
+    assert_ne!(out.design.check.verdict, Verdict::Walks);
+}
+
+#[test]
+fn same_seed_same_design() {
+    let a = run_text(&light());
+    let b = run_text(&light());
+    assert_eq!(a.design.design.linkage.r2_mm, b.design.design.linkage.r2_mm);
+    assert_eq!(a.design.design.phase0_rad, b.design.design.phase0_rad);
+    assert_eq!(
+        a.design.check.rms_motor_torque_n_m,
+        b.design.check.rms_motor_torque_n_m
+    );
+}
+
+#[test]
+fn outputs_and_cad_gating() {
+    let out = run_text(&light());
+    let s = src(&light());
+    let files = out.outputs(&s, false).unwrap();
+    for f in [
+        "summary.json",
+        "report.html",
+        "cycle.csv",
+        "phases.csv",
+        "rom.csv",
+        "chain.csv",
+        "paper.csv",
+        "knee_demand.svg",
+        "knee_demand.png",
+        "knee_torque_angle.png",
+        "knee_fit.png",
+        "linkage.svg",
+        "linkage.png",
+        "table5_linkage.png",
+        "cycloid/disc.dxf",
+        "cycloid/disc.stl",
+        "fourbar/report.html",
+    ] {
+        assert!(files.get(f).is_some(), "{f} missing");
+    }
+    let html = String::from_utf8(files.get("report.html").unwrap().to_vec()).unwrap();
+    assert!(html.contains("The paper's design (Tables 4 and 5)"));
+    // Table 4's e: the disc is invalid, its CAD files are withheld unless forced.
+    let bad = light().replace("eccentricity = \"1.4 mm\"", "eccentricity = \"4 mm\"");
+    let out = run_text(&bad);
+    assert!(!out.cycloid.validation.valid);
+    let files = out.outputs(&src(&bad), false).unwrap();
+    assert!(files.get("cycloid/disc.stl").is_none());
+    assert!(files.get("report.html").is_some());
+    let forced = out.outputs(&src(&bad), true).unwrap();
+    assert!(forced.get("cycloid/INVALID_DESIGN.txt").is_some());
+}
+
+#[test]
+fn bad_study_values_are_input_errors() {
+    let bad = |from: &str, to: &str, needle: &str| {
+        let text = light().replace(from, to);
+        assert_ne!(text, light(), "pattern {from} not in the study");
+        let e = load(&src(&text))
+            .and_then(|s| run(&s, None, &NoProgress).map(|_| ()))
+            .unwrap_err();
+        assert!(e.is_input_error(), "{e}");
+        assert!(e.to_string().contains(needle), "{e} lacks {needle}");
+    };
+    bad("poses = 6", "poses = 60", "report.poses");
+    bad("ratio = 4 ", "ratio = 0 ", "belt.ratio");
+    bad("body_mass = \"120 kg\"", "body_mass = \"-1 kg\"", "body_mass");
+    bad("# stall_torque = \"1.2 N m\"", "stall_torque = \"1.2 N m\"", "no_load_speed");
+    bad("efficiency = \"95 %\"", "efficiency = \"120 %\"", "knee bearing");
+    bad("lobes = 12", "lobes = 12\nteeth = 3", "teeth");
+    bad("builtin = \"schwartz2008-free\"", "builtin = \"moon\"", "moon");
+}
