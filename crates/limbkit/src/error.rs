@@ -6,6 +6,7 @@
 //! (exit code 1). Outcomes such as "the optimizer stopped at its generation limit" are not errors;
 //! they are status enums in the modules that produce them.
 
+use crate::mechanism::fourbar::FourBarError;
 use crate::report::output::OutputError;
 use crate::study::file::StudyFileError;
 use crate::units::UnitError;
@@ -55,6 +56,9 @@ pub enum Error {
     /// An output directory could not be written.
     #[error(transparent)]
     Output(#[from] OutputError),
+    /// A four-bar linkage is invalid or does not assemble.
+    #[error(transparent)]
+    FourBar(#[from] FourBarError),
     /// Something that should not happen did: a bug in limbkit, not in the input.
     #[error("internal error: {0}")]
     Internal(String),
@@ -66,6 +70,7 @@ impl Error {
     pub fn is_input_error(&self) -> bool {
         match self {
             Error::Unit { .. } | Error::StudyFile(_) | Error::Invalid(_) => true,
+            Error::FourBar(_) => true,
             Error::Output(e) => e.is_input_error(),
             Error::Internal(_) => false,
         }

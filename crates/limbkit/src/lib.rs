@@ -25,12 +25,14 @@
 //! ## Modules
 //! * [`units`]: quantities with units, parsed at the boundary.
 //! * [`actuator`]: battery (and, with the leg study, motors, gears, PID, power).
+//! * [`mechanism`]: the knee's mechanisms: [`mechanism::fourbar`] (four-bar linkage analysis and synthesis).
 //! * [`report`]: plots (SVG/PNG), tables (CSV/HTML), `report.html`, atomic output directories.
 //! * [`study`]: the papers' pipelines with embedded default study files, and `reproduce`.
 //! * [`progress`]: progress reporting for long work.
 
 pub mod actuator;
 pub mod error;
+pub mod mechanism;
 pub mod progress;
 pub mod report;
 pub mod study;

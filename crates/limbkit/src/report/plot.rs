@@ -14,7 +14,8 @@ use plotters::style::{FontStyle, register_font};
 static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 static REGISTER: Once = Once::new();
 
-fn ensure_font() {
+/// Registers the shipped font with plotters (once); call before rendering text.
+pub(crate) fn ensure_font() {
     REGISTER.call_once(|| {
         // The font is compiled in and known to be valid; a failure would show as missing text,
         // which the PNG test catches.
