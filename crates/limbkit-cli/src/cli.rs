@@ -14,7 +14,7 @@ use limbkit::study::StudySource;
 #[derive(Debug, Parser)]
 #[command(name = "limbkit", version, about = "limbkit: design, simulate and optimise powered prosthetic legs", long_about = None)]
 #[command(
-    after_help = "Not yet built (planned, see ARCHITECTURE.md): optimize, chain, gait, fourbar, cycloid, knee, leg.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
+    after_help = "Not yet built (planned, see ARCHITECTURE.md): optimize, chain, gait, cycloid, knee, leg.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
 )]
 pub(crate) struct Cli {
     /// Hide progress bars.
@@ -31,6 +31,8 @@ pub(crate) enum Command {
     Reproduce(ReproduceArgs),
     /// Battery runtime, gait cycles and steps per charge from average power (seed 001 Table 7).
     Battery(StudyCommandArgs),
+    /// Four-bar knee linkage: analysis and PSO synthesis against gait (seed 000 Section 3.2).
+    Fourbar(crate::cmd::fourbar::FourbarArgs),
 }
 
 /// Arguments of `limbkit reproduce`.
@@ -167,7 +169,8 @@ pub(crate) fn print_table(t: &limbkit::report::Table) {
         .set_content_arrangement(comfy_table::ContentArrangement::Dynamic)
         .set_header(&t.header);
     if !std::io::stdout().is_terminal() {
-        ct.set_width(160);
+        // Piped or redirected: no wrapping, so every cell stays on one line (greppable).
+        ct.set_content_arrangement(comfy_table::ContentArrangement::Disabled);
     }
     for r in &t.rows {
         ct.add_row(r);

@@ -1,6 +1,7 @@
 //! One module per subcommand; each parses nothing itself and calls the library.
 
 mod battery;
+pub(crate) mod fourbar;
 mod reproduce;
 
 use crate::cli::{Cli, CliError, Command};
@@ -10,5 +11,6 @@ pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Reproduce(a) => reproduce::run(&a, cli.quiet),
         Command::Battery(a) => battery::run(&a),
+        Command::Fourbar(a) => fourbar::run(&a),
     }
 }

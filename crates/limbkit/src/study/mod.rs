@@ -5,10 +5,12 @@
 //! files are explicit (see [`crate::units`]), unknown keys are rejected (see [`file`]).
 //!
 //! * [`battery`]: battery runtime and steps per charge (seed 001 Section 8, Table 7).
+//! * [`fourbar`]: seed 000 Table 5 and Eq 19 as reproduce rows (four-bar synthesis study).
 //! * [`reproduce`]: runs every built-in paper study and compares with the printed values.
 
 pub mod battery;
 pub mod file;
+pub mod fourbar;
 pub mod reproduce;
 
 /// The text of a study file and where it came from.

@@ -250,7 +250,7 @@ fn battery_rows(out: &battery::BatteryOutcome) -> Result<Vec<Row>, Error> {
 /// # Errors
 /// [`Error::Internal`] if a built-in study fails (they are tested not to).
 pub fn run(progress: &dyn Progress) -> Result<Reproduction, Error> {
-    let studies = 1;
+    let studies = 2;
     progress.start("reproduce: built-in studies", studies);
     let mut rows = Vec::new();
     let mut outputs = OutputSet::new();
@@ -260,6 +260,9 @@ pub fn run(progress: &dyn Progress) -> Result<Reproduction, Error> {
     let out = battery::run(&battery::load(&src).map_err(internal)?).map_err(internal)?;
     rows.extend(battery_rows(&out)?);
     outputs.add_all("battery", out.outputs(&src)?)?;
+    progress.inc(1);
+
+    rows.extend(super::fourbar::fourbar_rows()?);
     progress.inc(1);
 
     progress.finish();

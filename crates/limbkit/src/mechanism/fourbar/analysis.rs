@@ -17,6 +17,7 @@ use super::grashof::InputRangeRecord;
 use super::knee::{KneeSweep, Output, Swing};
 use super::{
     Branch, Flexion, FourBar, FourBarError, Grashof, KneeLink, KneeLinkage, KneeMap, KneeState,
+    wrap_angle,
 };
 use crate::report::{
     Axis, Block, Figure, OutputSet, PlotError, Report, Section, Series, Style, Table, fmt_num,
@@ -517,38 +518,41 @@ impl Analysis {
     }
 }
 
-/// Dense sweeps over each assembling crank interval: the full turn (−π, π] for a crank, else
-/// each interval from its start, crank angles unwrapped so that a curve is one run.
+/// Dense sweeps over each assembling crank interval, crank angles unwrapped so that a curve is
+/// one run: for a crank that turns fully, one turn starting at the most extended knee pose
+/// (so the knee flexes over the first part and extends over the rest); else each interval
+/// from its start, 1e-9 rad inside its flat end poses.
 pub fn dense_curves(kl: &KneeLinkage, n: usize) -> Vec<KneeSweep> {
     let range = kl.fourbar.input_range();
+    let n = n.max(2);
     let spans: Vec<(f64, f64)> = if range.is_full() {
-        vec![(-PI, 2.0 * PI)]
+        let start = kl
+            .swings(Output::Knee)
+            .first()
+            .filter(|s| !s.full_turn)
+            .map_or(-PI, |s| s.theta1_at_min);
+        vec![(start, 2.0 * PI)]
     } else {
         range
             .intervals()
             .iter()
-            .map(|i| (i.start_rad, i.width_rad))
+            .map(|i| (i.start_rad + 1e-9, i.width_rad - 2e-9))
             .collect()
     };
     spans
         .into_iter()
-        .map(|(start, width)| {
-            // Stay 1e-9 rad inside a rocking interval so its flat end poses assemble.
-            let (a, w) = if range.is_full() {
-                (start, width)
-            } else {
-                (start + 1e-9, width - 2e-9)
-            };
-            let t: Vec<f64> = (0..n)
-                .map(|k| a + w * k as f64 / (n - 1).max(1) as f64)
-                .collect();
+        .map(|(a, w)| {
+            let t: Vec<f64> = (0..n).map(|k| a + w * k as f64 / (n - 1) as f64).collect();
             kl.sweep(&t)
         })
         .collect()
 }
 
-/// One series per assembling interval (named with the interval number if there are several),
-/// x = crank angle (deg), y = `f(state)`, split where `f` jumps by more than 90 (a wrap).
+/// Adds `f(state)` against crank angle (deg) as series: one per run where the knee angle moves
+/// one way as θ1 grows (named "knee flexing"/"knee extending"; the torque ratio's poles are the
+/// knee's extremes, so they fall at run ends), split also where the linkage does not assemble,
+/// where `f` is `None`, or where `f` jumps by more than 90 (a wrap). Neighbouring runs share
+/// their boundary point.
 fn add_curves(
     mut fig: Figure,
     name: &str,
@@ -556,38 +560,91 @@ fn add_curves(
     style: Style,
     f: impl Fn(&KneeState) -> Option<f64>,
 ) -> Figure {
-    let many = curves.len() > 1;
-    for (k, c) in curves.iter().enumerate() {
-        let mut runs: Vec<(Vec<f64>, Vec<f64>)> = vec![(Vec::new(), Vec::new())];
-        let mut last: Option<f64> = None;
+    struct Run {
+        flexing: Option<bool>,
+        x: Vec<f64>,
+        y: Vec<f64>,
+    }
+    let mut runs: Vec<Run> = Vec::new();
+    for c in curves {
+        // (x, y, knee angle) of the previous usable point, if the run is still open.
+        let mut prev: Option<(f64, f64, f64)> = None;
         for (t, s) in c.theta1.iter().zip(&c.states) {
-            let y = s.as_ref().and_then(&f);
-            let Some(y) = y else {
-                last = None;
-                if !runs.last().is_some_and(|r| r.0.is_empty()) {
-                    runs.push((Vec::new(), Vec::new()));
-                }
+            let Some((s, y)) = s.as_ref().and_then(|s| f(s).map(|y| (s, y))) else {
+                prev = None;
                 continue;
             };
-            if last.is_some_and(|l| (y - l).abs() > 90.0) {
-                runs.push((Vec::new(), Vec::new()));
+            let x = t.to_degrees();
+            match prev {
+                None => runs.push(Run {
+                    flexing: None,
+                    x: vec![x],
+                    y: vec![y],
+                }),
+                Some((px, py, pq)) => {
+                    let flexing = wrap_angle(s.knee_angle - pq) >= 0.0;
+                    let jump = (y - py).abs() > 90.0;
+                    let run = runs
+                        .last_mut()
+                        .filter(|r| !jump && r.flexing.is_none_or(|d| d == flexing));
+                    match run {
+                        Some(r) => {
+                            r.flexing = Some(flexing);
+                            r.x.push(x);
+                            r.y.push(y);
+                        }
+                        None => runs.push(Run {
+                            flexing: Some(flexing),
+                            x: if jump { vec![x] } else { vec![px, x] },
+                            y: if jump { vec![y] } else { vec![py, y] },
+                        }),
+                    }
+                }
             }
-            last = Some(y);
-            if let Some(r) = runs.last_mut() {
-                r.0.push(t.to_degrees());
-                r.1.push(y);
-            }
+            prev = Some((x, y, s.knee_angle));
         }
-        let runs: Vec<_> = runs.into_iter().filter(|r| !r.0.is_empty()).collect();
-        let n_runs = runs.len();
-        for (j, (x, y)) in runs.into_iter().enumerate() {
-            let mut label = name.to_string();
-            if many {
-                label = format!("{label}, interval {}", k + 1);
-            }
-            if n_runs > 1 {
-                label = format!("{label} ({})", j + 1);
-            }
+    }
+    let runs: Vec<Run> = runs.into_iter().filter(|r| r.x.len() > 1).collect();
+    let n_flex = runs.iter().filter(|r| r.flexing != Some(false)).count();
+    let n_ext = runs.len() - n_flex;
+    let (mut k_flex, mut k_ext) = (0, 0);
+    for r in runs {
+        let (label, k, n) = if r.flexing == Some(false) {
+            ("knee extending", &mut k_ext, n_ext)
+        } else {
+            ("knee flexing", &mut k_flex, n_flex)
+        };
+        *k += 1;
+        let mut label = format!("{name}, {label}");
+        if n > 1 {
+            label = format!("{label} ({})", *k);
+        }
+        fig = fig.with_series(Series::line(label, r.x, r.y).with_style(style));
+    }
+    fig
+}
+
+/// Adds `f(state)` against crank angle (deg) as one series per assembling interval.
+fn add_plain(
+    mut fig: Figure,
+    name: &str,
+    curves: &[KneeSweep],
+    style: Style,
+    f: impl Fn(&KneeState) -> Option<f64>,
+) -> Figure {
+    for (k, c) in curves.iter().enumerate() {
+        let (x, y): (Vec<f64>, Vec<f64>) = c
+            .theta1
+            .iter()
+            .zip(&c.states)
+            .filter_map(|(t, s)| s.as_ref().and_then(&f).map(|y| (t.to_degrees(), y)))
+            .unzip();
+        let label = if curves.len() > 1 {
+            format!("{name}, interval {}", k + 1)
+        } else {
+            name.to_string()
+        };
+        if !x.is_empty() {
             fig = fig.with_series(Series::line(label, x, y).with_style(style));
         }
     }
@@ -647,7 +704,7 @@ pub fn curve_figures(kl: &KneeLinkage, curves: &[KneeSweep], tau_in: Option<f64>
         Style::Line,
         |s| clip(s.torque_ratio),
     );
-    figs.push(add_curves(
+    figs.push(add_plain(
         tr,
         "paper's Eq 19 (approximation)",
         curves,

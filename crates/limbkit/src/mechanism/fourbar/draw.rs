@@ -25,6 +25,9 @@ const PALETTE: [RGBColor; 6] = [
     RGBColor(86, 180, 233),
 ];
 
+/// A polyline in drawing coordinates (mm).
+type Path = Vec<(f64, f64)>;
+
 /// Pixel size of the drawing.
 pub const SIZE: (u32, u32) = (900, 760);
 
@@ -124,7 +127,7 @@ impl LinkageDrawing {
     }
 
     /// Paths of A and B over every assembling crank angle (mm), as runs.
-    fn paths(&self) -> (Vec<(f64, f64)>, Vec<Vec<(f64, f64)>>) {
+    fn paths(&self) -> (Path, Vec<Path>) {
         let fb = &self.kl.fourbar;
         let a_path: Vec<(f64, f64)> = (0..=360)
             .map(|k| {

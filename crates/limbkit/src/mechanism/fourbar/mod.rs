@@ -443,7 +443,7 @@ pub enum FourBarError {
     },
     /// No crank angle closes the loop.
     #[error(
-        "the linkage does not assemble at any crank angle: |A - C| ranges over [{d_min_mm:.6}, {d_max_mm:.6}] mm but must lie in [{need_min_mm:.6}, {need_max_mm:.6}] mm (|r2 - r3| to r2 + r3)"
+        "the linkage does not assemble at any crank angle: |A - C| ranges over [{d_min_mm:.4}, {d_max_mm:.4}] mm but must lie in [{need_min_mm:.4}, {need_max_mm:.4}] mm (|r2 - r3| to r2 + r3)"
     )]
     NeverAssembles {
         /// Smallest |A − C| = |r1 − rb| (mm).
