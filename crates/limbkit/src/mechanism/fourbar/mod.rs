@@ -21,6 +21,8 @@
 //!   poor transmission and toggle poses, continuous sweeps on one branch.
 //! * [`draw`]: SVG/PNG drawing of the linkage at several poses, the dimension table.
 //! * [`analysis`]: everything `limbkit fourbar analyze` reports, as plain data.
+//! * [`synthesis`]: the well-posed Eq 20: objective, crank schedule, branch and constraints for
+//!   fitting a linkage to a gait target with the particle swarm optimizer.
 //!
 //! The paper's stance pose "θ2 = 0, θ3 = −π/2" (used for Eq 19) is not reachable with Table 5
 //! (ERRATA.md item 9); see [`position::FourBar::poses_at_rocker_angle`] for the reachable pose
@@ -33,6 +35,7 @@ pub mod grashof;
 pub mod knee;
 pub mod position;
 pub mod ratios;
+pub mod synthesis;
 
 use std::f64::consts::PI;
 use std::fmt;
