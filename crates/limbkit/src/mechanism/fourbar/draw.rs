@@ -217,8 +217,8 @@ impl LinkageDrawing {
             .y_desc("y [mm]")
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))
-            .light_line_style(RGBColor(238, 238, 238))
-            .bold_line_style(RGBColor(215, 215, 215))
+            .light_line_style(RGBColor(246, 246, 246))
+            .bold_line_style(RGBColor(222, 222, 222))
             .draw()
             .map_err(e)?;
 
