@@ -25,6 +25,7 @@
 //! ## Modules
 //! * [`units`]: quantities with units, parsed at the boundary.
 //! * [`actuator`]: battery (and, with the leg study, motors, gears, PID, power).
+//! * [`gait`]: gait recordings → strides, mean ± SD curves, design targets (seed 000 Fig. 6).
 //! * [`mechanism`]: the knee's mechanisms: [`mechanism::fourbar`] (four-bar linkage analysis and synthesis).
 //! * [`report`]: plots (SVG/PNG), tables (CSV/HTML), `report.html`, atomic output directories.
 //! * [`study`]: the papers' pipelines with embedded default study files, and `reproduce`.
@@ -32,6 +33,7 @@
 
 pub mod actuator;
 pub mod error;
+pub mod gait;
 pub mod mechanism;
 pub mod progress;
 pub mod report;

@@ -2,6 +2,7 @@
 
 mod battery;
 pub(crate) mod fourbar;
+pub(crate) mod gait;
 mod reproduce;
 
 use crate::cli::{Cli, CliError, Command};
@@ -11,6 +12,7 @@ pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Reproduce(a) => reproduce::run(&a, cli.quiet),
         Command::Battery(a) => battery::run(&a),
+        Command::Gait(a) => gait::run(&a),
         Command::Fourbar(a) => fourbar::run(&a),
     }
 }
