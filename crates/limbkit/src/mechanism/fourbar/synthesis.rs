@@ -39,6 +39,7 @@ use std::f64::consts::PI;
 use serde::{Deserialize, Serialize};
 
 use super::{Branch, FourBar, FourBarError, KneeLink, KneeMap, wrap_angle};
+use crate::gait::DesignTargets;
 
 /// Number of constraint values [`Evaluator::evaluate`] writes.
 pub const N_CONSTRAINTS: usize = 4;
@@ -154,6 +155,16 @@ impl KneeTarget {
             knee: knee[..n].to_vec(),
             sd: sd.map(|s| s[..n].to_vec()),
         })
+    }
+
+    /// The mean knee curve of gait design targets (the `gait` module's
+    /// [`DesignTargets::knee_curve`], flexion positive, 0 = straight, phase 0 = heel strike).
+    ///
+    /// # Errors
+    /// As [`KneeTarget::from_percent`].
+    pub fn from_design_targets(t: &DesignTargets) -> Result<Self, FourBarError> {
+        let c = t.knee_curve();
+        Self::from_percent(t.source.clone(), &c.pct, &c.values, c.sd.as_deref())
     }
 
     /// Smallest and largest target knee angle (rad).
@@ -475,6 +486,17 @@ mod tests {
             .map(|p| 0.6 + 0.5 * (2.0 * PI * p / 100.0).sin())
             .collect();
         KneeTarget::from_percent("hand-made sine", &pct, &q, None).unwrap()
+    }
+
+    #[test]
+    fn schwartz_free_speed_curve_is_a_target() {
+        let t = crate::gait::builtin::schwartz2008_free_targets(None).unwrap();
+        let k = KneeTarget::from_design_targets(&t).unwrap();
+        assert!(k.phase.len() >= 50 && k.sd.is_some());
+        // Normal walking: knee between about 0° and 65° of flexion.
+        let (lo, hi) = k.range();
+        assert!(lo.to_degrees() > -5.0 && lo.to_degrees() < 15.0, "{lo}");
+        assert!(hi.to_degrees() > 50.0 && hi.to_degrees() < 75.0, "{hi}");
     }
 
     #[test]
