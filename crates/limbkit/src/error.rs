@@ -7,6 +7,7 @@
 //! they are status enums in the modules that produce them.
 
 use crate::gait::GaitError;
+use crate::mechanism::cycloid::CycloidError;
 use crate::mechanism::fourbar::FourBarError;
 use crate::report::output::OutputError;
 use crate::study::file::StudyFileError;
@@ -60,6 +61,9 @@ pub enum Error {
     /// An output directory could not be written.
     #[error(transparent)]
     Output(#[from] OutputError),
+    /// A cycloidal disc could not be built or exported.
+    #[error(transparent)]
+    Cycloid(#[from] CycloidError),
     /// A four-bar linkage is invalid or does not assemble.
     #[error(transparent)]
     FourBar(#[from] FourBarError),
@@ -76,6 +80,7 @@ impl Error {
             Error::Unit { .. } | Error::StudyFile(_) | Error::Invalid(_) | Error::Gait(_) => true,
             Error::FourBar(_) => true,
             Error::Output(e) => e.is_input_error(),
+            Error::Cycloid(e) => e.is_input_error(),
             Error::Internal(_) => false,
         }
     }

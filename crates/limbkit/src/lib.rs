@@ -26,7 +26,8 @@
 //! * [`units`]: quantities with units, parsed at the boundary.
 //! * [`actuator`]: battery (and, with the leg study, motors, gears, PID, power).
 //! * [`gait`]: gait recordings → strides, mean ± SD curves, design targets (seed 000 Fig. 6).
-//! * [`mechanism`]: the knee's mechanisms: [`mechanism::fourbar`] (four-bar linkage analysis and synthesis).
+//! * [`mechanism`]: the knee drive's mechanisms: the cycloidal reducer ([`mechanism::cycloid`]) and the
+//!   four-bar knee linkage ([`mechanism::fourbar`]: analysis and synthesis).
 //! * [`report`]: plots (SVG/PNG), tables (CSV/HTML), `report.html`, atomic output directories.
 //! * [`study`]: the papers' pipelines with embedded default study files, and `reproduce`.
 //! * [`progress`]: progress reporting for long work.

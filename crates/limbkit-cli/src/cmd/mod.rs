@@ -1,6 +1,7 @@
 //! One module per subcommand; each parses nothing itself and calls the library.
 
 mod battery;
+pub(crate) mod cycloid;
 pub(crate) mod fourbar;
 pub(crate) mod gait;
 mod reproduce;
@@ -13,6 +14,7 @@ pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
         Command::Reproduce(a) => reproduce::run(&a, cli.quiet),
         Command::Battery(a) => battery::run(&a),
         Command::Gait(a) => gait::run(&a),
+        Command::Cycloid(a) => cycloid::run(&a),
         Command::Fourbar(a) => fourbar::run(&a),
     }
 }

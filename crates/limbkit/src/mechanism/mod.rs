@@ -1,10 +1,16 @@
-//! Mechanisms of seed 000's knee drive (Al Kouzbary et al. 2022, Section 3): the linkage that
-//! turns the belt-driven crank into knee motion, with its kinematics, torque transmission and
-//! synthesis against gait data.
+//! Mechanisms of the knee drive (seed 000, Section 3): the cycloidal reducer, the four-bar
+//! linkage that turns the belt-driven crank into knee motion, and (added by its own work) the
+//! torque chain.
 //!
+//! * [`cycloid`]: cycloidal disc geometry (Eqs 1–3 corrected, Table 4), validation that blocks
+//!   export, pin loads, Hertz stress, efficiency models and CAD export (SVG/PNG, DXF, STL, CSV).
 //! * [`fourbar`]: four-bar knee linkage: closed-form position analysis on a typed assembly
 //!   branch, exact input limits, Grashof class, transmission angle, velocity and torque ratios by
 //!   virtual work, drawings, and PSO synthesis against a gait target (Eqs 4–20, Table 5; ERRATA.md
 //!   items 5–10).
+//!
+//! Every function takes and returns SI values (m, rad, N, N·m, Pa); the CAD writers convert to
+//! millimetres at the edge, as CAD tools expect.
 
+pub mod cycloid;
 pub mod fourbar;
