@@ -9,6 +9,7 @@
 use crate::gait::GaitError;
 use crate::mechanism::cycloid::CycloidError;
 use crate::mechanism::fourbar::FourBarError;
+use crate::optimize::OptimizeError;
 use crate::report::output::OutputError;
 use crate::study::file::StudyFileError;
 use crate::units::UnitError;
@@ -64,6 +65,9 @@ pub enum Error {
     /// A cycloidal disc could not be built or exported.
     #[error(transparent)]
     Cycloid(#[from] CycloidError),
+    /// An optimiser setting, design space or search request is invalid.
+    #[error(transparent)]
+    Optimize(#[from] OptimizeError),
     /// A four-bar linkage is invalid or does not assemble.
     #[error(transparent)]
     FourBar(#[from] FourBarError),
@@ -78,6 +82,7 @@ impl Error {
     pub fn is_input_error(&self) -> bool {
         match self {
             Error::Unit { .. } | Error::StudyFile(_) | Error::Invalid(_) | Error::Gait(_) => true,
+            Error::Optimize(_) => true,
             Error::FourBar(_) => true,
             Error::Output(e) => e.is_input_error(),
             Error::Cycloid(e) => e.is_input_error(),

@@ -28,6 +28,7 @@
 //! * [`gait`]: gait recordings → strides, mean ± SD curves, design targets (seed 000 Fig. 6).
 //! * [`mechanism`]: the knee drive's mechanisms: the cycloidal reducer ([`mechanism::cycloid`]) and the
 //!   four-bar knee linkage ([`mechanism::fourbar`]: analysis and synthesis).
+//! * [`optimize`]: particle swarm optimisation (constraints, levels, repeats), exhaustive oracle.
 //! * [`report`]: plots (SVG/PNG), tables (CSV/HTML), `report.html`, atomic output directories.
 //! * [`study`]: the papers' pipelines with embedded default study files, and `reproduce`.
 //! * [`progress`]: progress reporting for long work.
@@ -36,6 +37,7 @@ pub mod actuator;
 pub mod error;
 pub mod gait;
 pub mod mechanism;
+pub mod optimize;
 pub mod progress;
 pub mod report;
 pub mod study;

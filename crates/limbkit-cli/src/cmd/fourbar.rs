@@ -7,7 +7,8 @@ use limbkit::mechanism::fourbar::{Branch, Flexion, FourBar, KneeLink, KneeMap};
 use limbkit::report::fmt_num;
 use limbkit::units::{Dimension, parse_list, parse_quantity};
 
-use crate::cli::{CliError, Format, OutputArgs, print_table};
+use crate::cli::{Bar, CliError, Format, OutputArgs, StudyCommandArgs, print_table, study_source};
+use limbkit::study::fourbar::synthesis;
 
 /// Arguments of `limbkit fourbar`.
 #[derive(Debug, Args)]
@@ -22,6 +23,9 @@ pub(crate) enum FourbarCommand {
     /// Analyse one linkage: Grashof class, exact input limits, swings, transmission angle,
     /// velocity and torque ratios (virtual work, and the paper's Eq 19 beside it).
     Analyze(Box<AnalyzeArgs>),
+    /// Fit a four-bar knee to a gait knee curve with PSO (Eq 20 made well-posed): best linkage,
+    /// its curves and constraint values, convergence over repeats, Table 5 for comparison.
+    Synthesize(StudyCommandArgs),
 }
 
 /// Assembly branch.
@@ -160,10 +164,45 @@ fn quantity(flag: &str, text: &str, dim: Dimension) -> Result<f64, CliError> {
     parse_quantity(text, dim).map_err(|e| CliError::Input(format!("--{flag}: {e}")))
 }
 
-pub(crate) fn run(args: &FourbarArgs) -> Result<(), CliError> {
+pub(crate) fn run(args: &FourbarArgs, quiet: bool) -> Result<(), CliError> {
     match &args.command {
         FourbarCommand::Analyze(a) => analyze(a),
+        FourbarCommand::Synthesize(a) => synthesize(a, quiet),
     }
+}
+
+fn synthesize(args: &StudyCommandArgs, quiet: bool) -> Result<(), CliError> {
+    if args.print_default {
+        print!("{}", synthesis::DEFAULT_STUDY);
+        return Ok(());
+    }
+    let src = study_source(args.study.as_deref(), "fourbar", synthesis::DEFAULT_STUDY)?;
+    let setup = synthesis::setup(&synthesis::load(&src)?)?;
+    args.output.precheck()?;
+    let out = synthesis::run(&setup, &Bar::new(quiet))?;
+    if args.output.out.is_some() {
+        args.output.write(&out.outputs(&src)?)?;
+    }
+    match args.output.format {
+        Format::Json => args.output.print_json(&out)?,
+        Format::Table => {
+            println!(
+                "four-bar synthesis: {} runs x {} evaluations, {} feasible; objective best {} deg, median {}, worst {}; {} ms per run",
+                out.runs.len(),
+                out.evaluations_per_run,
+                out.feasible_runs,
+                fmt_num(out.best_deg, 4),
+                fmt_num(out.median_deg, 4),
+                fmt_num(out.worst_deg, 4),
+                fmt_num(out.time_per_run_ms, 3),
+            );
+            println!("target: {}", out.target_source);
+            println!("{}", out.conventions);
+            print_table(&out.comparison_table());
+            print_table(&out.runs_table());
+        }
+    }
+    Ok(())
 }
 
 fn analyze(a: &AnalyzeArgs) -> Result<(), CliError> {

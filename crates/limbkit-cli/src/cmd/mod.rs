@@ -4,6 +4,7 @@ mod battery;
 pub(crate) mod cycloid;
 pub(crate) mod fourbar;
 pub(crate) mod gait;
+pub(crate) mod optimize;
 mod reproduce;
 
 use crate::cli::{Cli, CliError, Command};
@@ -15,6 +16,7 @@ pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
         Command::Battery(a) => battery::run(&a),
         Command::Gait(a) => gait::run(&a),
         Command::Cycloid(a) => cycloid::run(&a),
-        Command::Fourbar(a) => fourbar::run(&a),
+        Command::Optimize(a) => optimize::run(&a, cli.quiet),
+        Command::Fourbar(a) => fourbar::run(&a, cli.quiet),
     }
 }

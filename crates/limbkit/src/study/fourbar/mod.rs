@@ -1,5 +1,8 @@
 //! The four-bar studies: seed 000 Table 5 and its torque statement as reproduce rows
-//! (Section 3.2, Eq 19; ERRATA.md items 7–9), computed from [`crate::mechanism::fourbar`].
+//! (Section 3.2, Eq 19; ERRATA.md items 7–9), computed from [`crate::mechanism::fourbar`], and
+//! the synthesis study ([`synthesis`]: Eq 20 made well-posed, ERRATA.md item 10).
+
+pub mod synthesis;
 
 use std::f64::consts::FRAC_PI_2;
 
