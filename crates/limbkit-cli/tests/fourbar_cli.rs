@@ -155,3 +155,85 @@ fn analyze_out_writes_curves_plots_drawing_and_report() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+fn small_study(tag: &str, edit: &[(&str, &str)]) -> PathBuf {
+    let o = limbkit(&["fourbar", "synthesize", "--print-default"]);
+    assert!(o.status.success());
+    let mut text = String::from_utf8(o.stdout).unwrap();
+    for (from, to) in [
+        ("generations = 100", "generations = 15"),
+        ("repeats = 10", "repeats = 2"),
+    ]
+    .iter()
+    .chain(edit)
+    {
+        assert!(text.contains(from), "{from}");
+        text = text.replace(from, to);
+    }
+    let p = tmp(tag).with_extension("toml");
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn synthesize_json_reports_best_linkage_runs_and_constraints() {
+    let p = small_study("synth", &[]);
+    let v = json(&limbkit(&[
+        "fourbar",
+        "synthesize",
+        p.to_str().unwrap(),
+        "--format",
+        "json",
+    ]));
+    assert_eq!(v["runs"].as_array().unwrap().len(), 2);
+    assert_eq!(v["evaluations_per_run"], 40 * 16);
+    let best = &v["best"];
+    assert_eq!(best["linkage"]["r1_mm"], 30.0);
+    assert_eq!(best["constraints"].as_array().unwrap().len(), 4);
+    assert!(best["rms_error_deg"].as_f64().unwrap() > 8.5899);
+    assert!(v["table5"]["rms_error_deg"].is_number());
+    assert!(v["analysis"]["poses"].as_array().unwrap().len() == 36);
+    let _ = std::fs::remove_file(&p);
+}
+
+#[test]
+fn synthesize_out_writes_fit_convergence_and_drawing() {
+    let p = small_study("synth-out", &[]);
+    let d = tmp("synth-out-dir");
+    let o = limbkit(&[
+        "fourbar",
+        "synthesize",
+        p.to_str().unwrap(),
+        "--out",
+        d.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in [
+        "summary.json",
+        "fit.csv",
+        "runs.csv",
+        "convergence.png",
+        "knee_fit.png",
+        "best_linkage.svg",
+        "best_curves.csv",
+        "report.html",
+    ] {
+        assert!(d.join(f).is_file(), "{f}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+    let _ = std::fs::remove_file(&p);
+}
+
+#[test]
+fn synthesize_bad_study_exits_2() {
+    let p = small_study(
+        "synth-bad",
+        &[("mu_min = \"40 deg\"", "mu_min = \"40 mm\"")],
+    );
+    let o = limbkit(&["fourbar", "synthesize", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("mu_min"), "{}", stderr(&o));
+    let _ = std::fs::remove_file(&p);
+    let o = limbkit(&["fourbar", "synthesize", "/nonexistent/study.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+}

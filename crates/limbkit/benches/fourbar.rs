@@ -1,5 +1,7 @@
-//! Four-bar benchmarks: one closed-form pose, one knee state (pose + ratios + flags), and one
-//! synthesis evaluation (objective and four constraints over a 50-point gait target).
+//! Four-bar benchmarks: one closed-form pose, one knee state (pose + ratios + flags), one
+//! synthesis evaluation (objective and four constraints over a 50-point gait target), and one
+//! whole synthesis run of the default study (40 particles × 101 generations = 4040
+//! evaluations; target under 100 ms).
 //!
 //! Run with `cargo bench -p limbkit --bench fourbar`.
 
@@ -50,5 +52,21 @@ fn evaluation(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, single_pose, evaluation);
+fn synthesis_run(c: &mut Criterion) {
+    use limbkit::optimize::Problem;
+    use limbkit::study::StudySource;
+    use limbkit::study::fourbar::synthesis;
+    let src = StudySource::builtin("fourbar", synthesis::DEFAULT_STUDY);
+    let setup = synthesis::setup(&synthesis::load(&src).unwrap()).unwrap();
+    let problem = synthesis::SynthesisProblem::new(&setup).unwrap();
+    assert_eq!(problem.space().dim(), 5);
+    let mut group = c.benchmark_group("fourbar");
+    group.sample_size(20);
+    group.bench_function("synthesis run (default study, 4040 evaluations)", |b| {
+        b.iter(|| setup.pso.minimize(&problem, black_box(7)))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, single_pose, evaluation, synthesis_run);
 criterion_main!(benches);

@@ -741,19 +741,14 @@ impl SynthesisOutcome {
                 .map_or_else(|| "∞".into(), |v| fmt_num(v, 4))
         });
         for (k, name) in CONSTRAINT_NAMES.iter().enumerate() {
-            row(
-                &mut t,
-                &format!("g{}: {name}", k + 1),
-                "≤ 0",
-                &|d| {
-                    let c = &d.constraints[k];
-                    format!(
-                        "{} ({})",
-                        fmt_num(c.value, 4),
-                        if c.met { "met" } else { "violated" }
-                    )
-                },
-            );
+            row(&mut t, &format!("g{}: {name}", k + 1), "≤ 0", &|d| {
+                let c = &d.constraints[k];
+                format!(
+                    "{} ({})",
+                    fmt_num(c.value, 4),
+                    if c.met { "met" } else { "violated" }
+                )
+            });
         }
         row(&mut t, "feasible", "", &|d| d.feasible.to_string());
         t
