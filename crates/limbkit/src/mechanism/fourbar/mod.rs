@@ -25,7 +25,7 @@
 //!   fitting a linkage to a gait target with the particle swarm optimizer.
 //!
 //! The paper's stance pose "θ2 = 0, θ3 = −π/2" (used for Eq 19) is not reachable with Table 5
-//! (ERRATA.md item 9); see [`position::FourBar::poses_at_rocker_angle`] for the reachable pose
+//! (ERRATA.md item 9); see [`FourBar::poses_at_rocker_angle`] for the reachable pose
 //! with θ3 = −π/2. Eq 20 has no norm, no map from gait phase to crank angle and no branch
 //! (ERRATA.md item 10); the synthesis module states all three.
 
