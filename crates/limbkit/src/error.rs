@@ -6,6 +6,7 @@
 //! (exit code 1). Outcomes such as "the optimizer stopped at its generation limit" are not errors;
 //! they are status enums in the modules that produce them.
 
+use crate::chain::ChainError;
 use crate::gait::GaitError;
 use crate::mechanism::cycloid::CycloidError;
 use crate::mechanism::fourbar::FourBarError;
@@ -68,6 +69,10 @@ pub enum Error {
     /// An optimiser setting, design space or search request is invalid.
     #[error(transparent)]
     Optimize(#[from] OptimizeError),
+    /// A serial-chain model or evaluation failed (bad model, wrong vector length, unreachable
+    /// IK target, bad URDF).
+    #[error(transparent)]
+    Chain(#[from] ChainError),
     /// A four-bar linkage is invalid or does not assemble.
     #[error(transparent)]
     FourBar(#[from] FourBarError),
@@ -86,6 +91,7 @@ impl Error {
             Error::FourBar(_) => true,
             Error::Output(e) => e.is_input_error(),
             Error::Cycloid(e) => e.is_input_error(),
+            Error::Chain(e) => e.is_input_error(),
             Error::Internal(_) => false,
         }
     }

@@ -1,6 +1,7 @@
 //! One module per subcommand; each parses nothing itself and calls the library.
 
 mod battery;
+pub(crate) mod chain;
 pub(crate) mod cycloid;
 pub(crate) mod fourbar;
 pub(crate) mod gait;
@@ -17,6 +18,7 @@ pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
         Command::Gait(a) => gait::run(&a),
         Command::Cycloid(a) => cycloid::run(&a),
         Command::Optimize(a) => optimize::run(&a, cli.quiet),
+        Command::Chain(a) => chain::run(&a),
         Command::Fourbar(a) => fourbar::run(&a, cli.quiet),
     }
 }
