@@ -9,6 +9,7 @@
 use crate::chain::ChainError;
 use crate::gait::GaitError;
 use crate::mechanism::cycloid::CycloidError;
+use crate::mechanism::fourbar::FourBarError;
 use crate::mechanism::drivetrain::DrivetrainError;
 use crate::optimize::OptimizeError;
 use crate::report::output::OutputError;
@@ -73,6 +74,9 @@ pub enum Error {
     /// IK target, bad URDF).
     #[error(transparent)]
     Chain(#[from] ChainError),
+    /// A four-bar linkage is invalid or does not assemble.
+    #[error(transparent)]
+    FourBar(#[from] FourBarError),
     /// A drivetrain could not be built or evaluated.
     #[error(transparent)]
     Drivetrain(#[from] DrivetrainError),
@@ -88,6 +92,7 @@ impl Error {
         match self {
             Error::Unit { .. } | Error::StudyFile(_) | Error::Invalid(_) | Error::Gait(_) => true,
             Error::Optimize(_) => true,
+            Error::FourBar(_) => true,
             Error::Output(e) => e.is_input_error(),
             Error::Cycloid(e) => e.is_input_error(),
             Error::Chain(e) => e.is_input_error(),

@@ -26,7 +26,9 @@
 //! * [`units`]: quantities with units, parsed at the boundary.
 //! * [`actuator`]: battery (and, with the leg study, motors, gears, PID, power).
 //! * [`gait`]: gait recordings → strides, mean ± SD curves, design targets (seed 000 Fig. 6).
-//! * [`mechanism`]: the knee drive's mechanisms: the cycloidal reducer ([`mechanism::cycloid`]).
+//! * [`mechanism`]: the knee drive's mechanisms: the cycloidal reducer ([`mechanism::cycloid`]) and the
+//!   four-bar knee linkage ([`mechanism::fourbar`]: analysis and synthesis), and the torque chain
+//!   with its demand check over the gait cycle ([`mechanism::drivetrain`]).
 //! * [`optimize`]: particle swarm optimisation (constraints, levels, repeats), exhaustive oracle.
 //! * [`report`]: plots (SVG/PNG), tables (CSV/HTML), `report.html`, atomic output directories.
 //! * [`study`]: the papers' pipelines with embedded default study files, and `reproduce`.

@@ -3,6 +3,8 @@
 mod battery;
 pub(crate) mod chain;
 pub(crate) mod cycloid;
+pub(crate) mod fourbar;
+pub(crate) mod knee;
 pub(crate) mod gait;
 pub(crate) mod optimize;
 mod reproduce;
@@ -18,5 +20,7 @@ pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
         Command::Cycloid(a) => cycloid::run(&a),
         Command::Optimize(a) => optimize::run(&a, cli.quiet),
         Command::Chain(a) => chain::run(&a),
+        Command::Fourbar(a) => fourbar::run(&a, cli.quiet),
+        Command::Knee(a) => knee::run(&a, cli.quiet),
     }
 }

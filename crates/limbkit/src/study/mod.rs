@@ -7,12 +7,17 @@
 //! * [`battery`]: battery runtime and steps per charge (seed 001 Section 8, Table 7).
 //! * [`cycloid`]: a cycloidal disc: validation, loads, efficiency, CAD (seed 000 Table 4).
 //! * [`chain`]: reproduction rows of seed 001 Section 2 (IK, dynamics and Table 2 errata).
+//! * [`fourbar`]: seed 000 Table 5 and Eq 19 as reproduce rows (four-bar synthesis study).
+//! * [`knee`]: seed 000 end to end: gait target, four-bar synthesis, cycloid, torque chain,
+//!   demand against capability, the paper's Tables 4–5, report and CAD files.
 //! * [`reproduce`]: runs every built-in paper study and compares with the printed values.
 
 pub mod battery;
 pub mod chain;
 pub mod cycloid;
 pub mod file;
+pub mod fourbar;
+pub mod knee;
 pub mod reproduce;
 
 /// The text of a study file and where it came from.
