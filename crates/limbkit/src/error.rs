@@ -9,8 +9,8 @@
 use crate::chain::ChainError;
 use crate::gait::GaitError;
 use crate::mechanism::cycloid::CycloidError;
-use crate::mechanism::fourbar::FourBarError;
 use crate::mechanism::drivetrain::DrivetrainError;
+use crate::mechanism::fourbar::FourBarError;
 use crate::optimize::OptimizeError;
 use crate::report::output::OutputError;
 use crate::study::file::StudyFileError;

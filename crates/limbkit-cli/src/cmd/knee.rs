@@ -52,12 +52,8 @@ fn gait_bytes(study_path: Option<&Path>, file: &str) -> Result<Vec<u8>, CliError
         Some(dir) if p.is_relative() => dir.join(p),
         _ => p.to_path_buf(),
     };
-    std::fs::read(&path).map_err(|e| {
-        CliError::Input(format!(
-            "gait.file: cannot read {}: {e}",
-            path.display()
-        ))
-    })
+    std::fs::read(&path)
+        .map_err(|e| CliError::Input(format!("gait.file: cannot read {}: {e}", path.display())))
 }
 
 fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
@@ -82,9 +78,11 @@ fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
     match args.output.format {
         Format::Json => args.output.print_json(&out)?,
         Format::Table => {
+            println!("knee study: {}", src.name);
+            println!("designed knee: {}", out.design.verdict.summary);
             println!(
-                "knee study: {} — designed knee {}; the paper's Tables 4–5 {}",
-                src.name, out.design.check.verdict, out.paper.check.check.verdict
+                "the paper's Tables 4–5: {}",
+                out.paper.check.verdict.summary
             );
             print_table(&out.summary_table());
             print_table(&out.design_phase_table());

@@ -4,8 +4,8 @@ mod battery;
 pub(crate) mod chain;
 pub(crate) mod cycloid;
 pub(crate) mod fourbar;
-pub(crate) mod knee;
 pub(crate) mod gait;
+pub(crate) mod knee;
 pub(crate) mod optimize;
 mod reproduce;
 

@@ -15,5 +15,5 @@
 //! millimetres at the edge, as CAD tools expect.
 
 pub mod cycloid;
-pub mod fourbar;
 pub mod drivetrain;
+pub mod fourbar;

@@ -294,7 +294,7 @@ impl GaitSection {
                     ..AnalysisOptions::default()
                 };
                 if let Some(g) = self.max_gap {
-                    if !(g.si() >= 0.0) {
+                    if g.si().is_nan() || g.si() < 0.0 {
                         return Err(Error::Invalid(InvalidInput::new(
                             "gait.max_gap",
                             format!("{} s", g.si()),
@@ -341,7 +341,7 @@ impl DemandSection {
             (MomentChoice::Gait, None) => Err(Error::Invalid(InvalidInput::new(
                 "demand.knee_moment",
                 "gait",
-                &format!(
+                format!(
                     "{} has no knee moments; give a knee_moment column (gait.columns) or use \"treadmill\" or \"auto\"",
                     gait.label
                 ),
@@ -362,7 +362,10 @@ mod tests {
         };
         let g = s.load(None).unwrap();
         assert!(g.own_moments.is_none());
-        assert_eq!(g.targets.cycle_time_s(), Some(builtin::DEFAULT_CYCLE_TIME_S));
+        assert_eq!(
+            g.targets.cycle_time_s(),
+            Some(builtin::DEFAULT_CYCLE_TIME_S)
+        );
         let d = DemandSection {
             body_mass: Mass::from_si(120.0),
             knee_moment: MomentChoice::Auto,
@@ -371,7 +374,11 @@ mod tests {
         assert!(c.source.contains("treadmill"));
         // The shipped moment table (refresults_leg2d_velocities_moments.csv) peaks at
         // −0.637 N·m/kg over its samples; the stride mean cannot exceed that.
-        assert!(c.peak_abs() > 0.3 && c.peak_abs() <= 0.637, "{}", c.peak_abs());
+        assert!(
+            c.peak_abs() > 0.3 && c.peak_abs() <= 0.637,
+            "{}",
+            c.peak_abs()
+        );
         let err = DemandSection {
             knee_moment: MomentChoice::Gait,
             ..d.clone()
@@ -391,9 +398,7 @@ mod tests {
             cycle_time: Some(Time::from_si(1.0)),
             ..GaitSection::default()
         };
-        let g = s
-            .load(Some(builtin::SCHWARTZ2008_CSV.as_bytes()))
-            .unwrap();
+        let g = s.load(Some(builtin::SCHWARTZ2008_CSV.as_bytes())).unwrap();
         assert_eq!(g.label, "schwartz.csv");
         assert_eq!(g.targets.cycle_time_s(), Some(1.0));
         let e = s.load(None).unwrap_err();

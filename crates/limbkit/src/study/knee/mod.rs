@@ -36,15 +36,17 @@ use std::f64::consts::TAU;
 use serde::{Deserialize, Serialize};
 
 use super::StudySource;
-use super::cycloid::{self as cyc, CycloidOutcome, CycloidStudy, DiscSection, LoadSection, MaterialSpec};
+use super::cycloid::{
+    self as cyc, CycloidOutcome, CycloidStudy, DiscSection, LoadSection, MaterialSpec,
+};
 use super::file::parse_toml;
-use super::fourbar::synthesis::{self as syn, BoundsSpec, Bound, PsoSpec, Setup, SynthesisOutcome};
+use super::fourbar::synthesis::{self as syn, Bound, BoundsSpec, PsoSpec, Setup, SynthesisOutcome};
 use crate::error::{Error, InvalidInput};
 use crate::gait::builtin::DEFAULT_CYCLE_TIME_S;
 use crate::mechanism::cycloid::EfficiencyModel;
 use crate::mechanism::drivetrain::check::{self, CycleCheck, CycleSample, SamplePose};
 use crate::mechanism::drivetrain::{
-    Drivetrain, Efficiency, Motor, PERRY_PHASES, Stage, StageTorque, TorqueSpeed,
+    Drivetrain, Efficiency, Motor, PERRY_PHASES, Stage, StageTorque, TorqueSpeed, Verdict,
 };
 use crate::mechanism::fourbar::synthesis::{
     CrankDirection, Evaluator, GrashofRequirement, KneeTarget, Objective, SynthesisSpec,
@@ -115,10 +117,7 @@ impl MotorSection {
             },
         };
         Ok(Motor {
-            name: self
-                .name
-                .clone()
-                .unwrap_or_else(|| "motor".to_string()),
+            name: self.name.clone().unwrap_or_else(|| "motor".to_string()),
             torque_speed,
             continuous_torque_n_m: self.continuous_torque.map(Torque::si),
             efficiency: Efficiency::new(self.efficiency.si(), "study file [motor] efficiency"),
@@ -321,6 +320,68 @@ pub struct DesignCheck {
     pub rom: Vec<RomPoint>,
     /// Demand against capability.
     pub check: CycleCheck,
+    /// The verdict on the whole design (disc, linkage, drive).
+    pub verdict: DesignVerdict,
+}
+
+/// Whether a design can walk, all parts considered.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DesignVerdict {
+    /// The disc is valid, the linkage meets every synthesis constraint and the drive meets the
+    /// demand at every sample within its continuous rating (when it has one).
+    pub walks: bool,
+    /// The drive's verdict alone.
+    pub drive: Verdict,
+    /// The cycloidal disc validates.
+    pub disc_valid: bool,
+    /// The synthesis constraints the linkage breaks (assembly, transmission angle, stance
+    /// torque, Grashof type).
+    pub broken_constraints: Vec<String>,
+    /// In words.
+    pub summary: String,
+}
+
+impl DesignVerdict {
+    fn new(disc_valid: bool, d: &syn::DesignRecord, drive: Verdict) -> Self {
+        let broken: Vec<String> = d
+            .constraints
+            .iter()
+            .filter(|c| !c.met)
+            .map(|c| c.name.to_string())
+            .collect();
+        let walks = disc_valid && broken.is_empty() && drive == Verdict::Walks;
+        let mut why = Vec::new();
+        if !disc_valid {
+            why.push("the cycloidal disc is invalid".to_string());
+        }
+        if !broken.is_empty() {
+            why.push(format!("the linkage breaks: {}", broken.join(", ")));
+        }
+        let drive_text = match drive {
+            Verdict::Walks => "the drive meets the demand over the whole cycle",
+            Verdict::NotContinuously => {
+                "the drive meets the peaks but not continuously (RMS motor torque above its rating)"
+            }
+            Verdict::CannotWalk => "the drive cannot meet the demand",
+        };
+        let summary = if walks {
+            format!(
+                "can walk: {drive_text}, the disc is valid and the linkage meets its constraints"
+            )
+        } else if drive == Verdict::CannotWalk {
+            why.insert(0, drive_text.to_string());
+            format!("cannot walk: {}", why.join("; "))
+        } else {
+            format!("fails its checks: {}; alone, {drive_text}", why.join("; "))
+        };
+        Self {
+            walks,
+            drive,
+            disc_valid,
+            broken_constraints: broken,
+            summary,
+        }
+    }
 }
 
 /// One point of the knee's capability over a crank turn.
@@ -378,8 +439,6 @@ pub struct KneeOutcome {
     pub paper: PaperDesign,
     #[serde(skip)]
     synthesis_outcome: SynthesisOutcome,
-    #[serde(skip)]
-    moment: MomentCurve,
     #[serde(skip)]
     target: KneeTarget,
     #[serde(skip)]
@@ -506,6 +565,7 @@ fn knee_linkage(d: &syn::DesignRecord, spec: &SynthesisSpec) -> Result<KneeLinka
 
 #[allow(clippy::too_many_arguments)]
 fn check_design(
+    disc_valid: bool,
     d: &syn::DesignRecord,
     spec: &SynthesisSpec,
     dt: &Drivetrain,
@@ -530,6 +590,7 @@ fn check_design(
             design: d.clone(),
             knee_deg,
             rom: rom_points(&kl, dt)?,
+            verdict: DesignVerdict::new(disc_valid, d, check.verdict),
             check,
         },
         kl,
@@ -551,7 +612,10 @@ fn drivetrain(study: &KneeStudy, cycloid: &CycloidOutcome) -> Result<Drivetrain,
                 cycloid.disc.ratio,
                 Efficiency::new(
                     cycloid.efficiency.efficiency,
-                    format!("cycloid efficiency model: {}", cycloid.efficiency.description),
+                    format!(
+                        "cycloid efficiency model: {}",
+                        cycloid.efficiency.description
+                    ),
                 ),
             ),
             Stage::belt("timing belt", study.belt.ratio, belt_eff),
@@ -561,7 +625,10 @@ fn drivetrain(study: &KneeStudy, cycloid: &CycloidOutcome) -> Result<Drivetrain,
             ),
             Stage::joint(
                 "knee bearing",
-                Efficiency::new(study.bearing.efficiency.si(), "study file [bearing] efficiency"),
+                Efficiency::new(
+                    study.bearing.efficiency.si(),
+                    "study file [bearing] efficiency",
+                ),
             ),
         ],
     )?)
@@ -588,7 +655,12 @@ pub fn run(
         );
     }
     if !(study.belt.ratio.is_finite() && study.belt.ratio != 0.0) {
-        return Err(InvalidInput::new("belt.ratio", study.belt.ratio, "must be finite and not zero").into());
+        return Err(InvalidInput::new(
+            "belt.ratio",
+            study.belt.ratio,
+            "must be finite and not zero",
+        )
+        .into());
     }
     // 1. Gait target and demand.
     let gait = study.gait.load(gait_bytes)?;
@@ -654,9 +726,12 @@ pub fn run(
             return Err(InvalidInput::new(field, format!("[{lo}, {hi}]"), "needs lo <= hi").into());
         }
         if k < 4 && *lo <= 0.0 {
-            return Err(
-                InvalidInput::new(field, format!("{lo} m"), "link lengths must be positive").into(),
-            );
+            return Err(InvalidInput::new(
+                field,
+                format!("{lo} m"),
+                "link lengths must be positive",
+            )
+            .into());
         }
     }
     if f.pso.repeats == 0 {
@@ -704,7 +779,16 @@ pub fn run(
     // 4–5. The designed knee over the cycle.
     let crank_speed = f.crank_direction.sign() * TAU / cycle_time;
     let motor_speed = dt.fixed_ratio() * crank_speed;
-    let (design, _) = check_design(&so.best, &spec, &dt, &moment, mass, motor_speed, n)?;
+    let (design, _) = check_design(
+        cycloid.validation.valid,
+        &so.best,
+        &spec,
+        &dt,
+        &moment,
+        mass,
+        motor_speed,
+        n,
+    )?;
 
     // 6. The paper's design.
     let paper = paper_design(&so.table5, &spec, &moment, mass, crank_speed, n)?;
@@ -748,7 +832,6 @@ pub fn run(
         design,
         paper,
         synthesis_outcome: so,
-        moment,
         target,
         poses: r.poses,
         spec,
@@ -769,8 +852,17 @@ fn paper_design(
     let t4 = cyc::run(&cyc::load(&src).map_err(internal)?).map_err(internal)?;
     let dt = Drivetrain::al_kouzbary_2022();
     let motor_speed = dt.fixed_ratio() * crank_speed;
-    let (check, kl) =
-        check_design(table5, spec, &dt, moment, mass, motor_speed, n).map_err(internal)?;
+    let (check, kl) = check_design(
+        t4.validation.valid,
+        table5,
+        spec,
+        &dt,
+        moment,
+        mass,
+        motor_speed,
+        n,
+    )
+    .map_err(internal)?;
     let torques = rows::paper_knee_torques()?;
     let fb = kl.fourbar;
     let reach = fb
@@ -828,13 +920,11 @@ fn paper_design(
         crate::report::fmt_num(torques.eq19, 5),
         crate::report::fmt_num(torques.virtual_work, 5)
     ));
-    if check.check.verdict != check::Verdict::Walks {
-        failures.push(format!(
-            "over the gait cycle at {} kg: {}",
-            crate::report::fmt_num(mass, 4),
-            check.check.verdict
-        ));
-    }
+    failures.push(format!(
+        "over the gait cycle at {} kg the paper's chain and Table 5 (at its best crank phase): {}",
+        crate::report::fmt_num(mass, 4),
+        check.check.verdict
+    ));
     Ok(PaperDesign {
         cycloid: t4.validation.clone(),
         check,

@@ -31,7 +31,11 @@ impl KneeOutcome {
         row("gait target", g.target_source.clone(), "");
         row(
             "target knee range",
-            format!("{} – {}", fmt_num(g.knee_min_deg, 4), fmt_num(g.knee_max_deg, 4)),
+            format!(
+                "{} – {}",
+                fmt_num(g.knee_min_deg, 4),
+                fmt_num(g.knee_max_deg, 4)
+            ),
             "deg",
         );
         row(
@@ -39,13 +43,25 @@ impl KneeOutcome {
             format!(
                 "{}{}",
                 fmt_num(g.cycle_time_s, 4),
-                if g.cycle_time_assumed { " (assumed)" } else { "" }
+                if g.cycle_time_assumed {
+                    " (assumed)"
+                } else {
+                    ""
+                }
             ),
             "s",
         );
         row("knee moment curve", g.moment_source.clone(), "");
         row("body mass", fmt_num(g.body_mass_kg, 4), "kg");
-        row("peak knee demand (cycle / stance window)", format!("{} / {}", fmt_num(g.peak_demand_n_m, 4), fmt_num(g.stance_demand_n_m, 4)), "N m");
+        row(
+            "peak knee demand (cycle / stance window)",
+            format!(
+                "{} / {}",
+                fmt_num(g.peak_demand_n_m, 4),
+                fmt_num(g.stance_demand_n_m, 4)
+            ),
+            "N m",
+        );
         let c = &self.cycloid;
         row(
             "cycloid",
@@ -55,15 +71,31 @@ impl KneeOutcome {
                 fmt_num(c.disc.pin_circle_diameter_mm, 5),
                 fmt_num(c.disc.eccentricity_mm, 4),
                 fmt_num(c.disc.pin_radius_mm, 4),
-                if c.validation.valid { "valid" } else { "INVALID" },
+                if c.validation.valid {
+                    "valid"
+                } else {
+                    "INVALID"
+                },
                 fmt_num(c.validation.k1, 4),
                 fmt_num(c.validation.rho_min_mm, 4)
             ),
             "",
         );
         let ch = &self.chain;
-        row("torque at the crank (motor peak through cycloid and belt)", fmt_num(ch.crank_torque_n_m, 5), "N m");
-        row("chain ratio motor → crank / driving efficiency", format!("{} / {}", fmt_num(ch.fixed_ratio, 5), fmt_num(ch.driving_efficiency, 4)), "");
+        row(
+            "torque at the crank (motor peak through cycloid and belt)",
+            fmt_num(ch.crank_torque_n_m, 5),
+            "N m",
+        );
+        row(
+            "chain ratio motor → crank / driving efficiency",
+            format!(
+                "{} / {}",
+                fmt_num(ch.fixed_ratio, 5),
+                fmt_num(ch.driving_efficiency, 4)
+            ),
+            "",
+        );
         row(
             "motor speed (crank once per cycle)",
             fmt_num(ch.motor_speed_rad_s.abs() * RPM, 5),
@@ -90,7 +122,15 @@ impl KneeOutcome {
             ),
             "deg",
         );
-        row("knee fit RMS / max error", format!("{} / {}", fmt_num(d.rms_error_deg, 3), fmt_num(d.max_error_deg, 3)), "deg");
+        row(
+            "knee fit RMS / max error",
+            format!(
+                "{} / {}",
+                fmt_num(d.rms_error_deg, 3),
+                fmt_num(d.max_error_deg, 3)
+            ),
+            "deg",
+        );
         row("synthesis constraints met", d.feasible.to_string(), "");
         let k = &self.design.check;
         if let Some(w) = &k.worst {
@@ -107,9 +147,25 @@ impl KneeOutcome {
                 "",
             );
         }
-        row("RMS / peak motor torque", format!("{} / {}", fmt_num(k.rms_motor_torque_n_m, 4), fmt_num(k.peak_motor_torque_n_m, 4)), "N m");
-        row("verdict (designed knee)", k.verdict.to_string(), "");
-        row("verdict (the paper's Tables 4 and 5)", self.paper.check.check.verdict.to_string(), "");
+        row(
+            "RMS / peak motor torque",
+            format!(
+                "{} / {}",
+                fmt_num(k.rms_motor_torque_n_m, 4),
+                fmt_num(k.peak_motor_torque_n_m, 4)
+            ),
+            "N m",
+        );
+        row(
+            "verdict (designed knee)",
+            self.design.verdict.summary.clone(),
+            "",
+        );
+        row(
+            "verdict (the paper's Tables 4 and 5)",
+            self.paper.check.verdict.summary.clone(),
+            "",
+        );
         t
     }
 
@@ -197,9 +253,13 @@ impl KneeOutcome {
             ),
         ]);
         t.push([
-            format!("gait cycle at {} kg", fmt_num(self.gait.body_mass_kg, 4)),
+            format!(
+                "drive over the gait cycle at {} kg",
+                fmt_num(self.gait.body_mass_kg, 4)
+            ),
             p.check.check.verdict.to_string(),
         ]);
+        t.push(["verdict".to_string(), p.check.verdict.summary.clone()]);
         t
     }
 
@@ -261,16 +321,28 @@ impl KneeOutcome {
         let p = &self.paper.check;
         for (k, pt) in d.check.points.iter().enumerate() {
             let op = pt.operating_point.as_ref();
-            let pop = p.check.points.get(k).and_then(|q| q.operating_point.as_ref());
+            let pop = p
+                .check
+                .points
+                .get(k)
+                .and_then(|q| q.operating_point.as_ref());
             t.push([
                 format!("{:.4}", pt.phase_pct),
                 format!("{:.6}", self.target_at(pt.phase_pct / 100.0).to_degrees()),
-                d.knee_deg.get(k).copied().flatten().map_or(String::new(), |q| format!("{q:.6}")),
+                d.knee_deg
+                    .get(k)
+                    .copied()
+                    .flatten()
+                    .map_or(String::new(), |q| format!("{q:.6}")),
                 format!("{:.6}", pt.joint_torque_n_m),
-                op.and_then(|o| o.joint_capability_n_m).map_or(String::new(), |c| format!("{c:.6}")),
-                op.and_then(|o| o.margin_n_m).map_or(String::new(), |c| format!("{c:.6}")),
+                op.and_then(|o| o.joint_capability_n_m)
+                    .map_or(String::new(), |c| format!("{c:.6}")),
+                op.and_then(|o| o.margin_n_m)
+                    .map_or(String::new(), |c| format!("{c:.6}")),
                 op.map_or(String::new(), |o| format!("{:.6}", o.motor_torque_n_m)),
-                op.map_or(String::new(), |o| format!("{:.4}", o.motor_speed_rad_s * RPM)),
+                op.map_or(String::new(), |o| {
+                    format!("{:.4}", o.motor_speed_rad_s * RPM)
+                }),
                 op.map_or("unavailable".into(), |o| {
                     match o.power_flow {
                         PowerFlow::Driving => "driving",
@@ -279,8 +351,13 @@ impl KneeOutcome {
                     }
                     .into()
                 }),
-                p.knee_deg.get(k).copied().flatten().map_or(String::new(), |q| format!("{q:.6}")),
-                pop.and_then(|o| o.joint_capability_n_m).map_or(String::new(), |c| format!("{c:.6}")),
+                p.knee_deg
+                    .get(k)
+                    .copied()
+                    .flatten()
+                    .map_or(String::new(), |q| format!("{q:.6}")),
+                pop.and_then(|o| o.joint_capability_n_m)
+                    .map_or(String::new(), |c| format!("{c:.6}")),
             ]);
         }
         t
@@ -296,11 +373,20 @@ impl KneeOutcome {
         let p = p.rem_euclid(1.0);
         let k = t.phase.partition_point(|&q| q <= p);
         let (i0, i1, p0, p1) = if k == 0 || k == n {
-            (n - 1, 0, t.phase[n - 1] - if k == 0 { 1.0 } else { 0.0 }, t.phase[0] + if k == n { 1.0 } else { 0.0 })
+            (
+                n - 1,
+                0,
+                t.phase[n - 1] - if k == 0 { 1.0 } else { 0.0 },
+                t.phase[0] + if k == n { 1.0 } else { 0.0 },
+            )
         } else {
             (k - 1, k, t.phase[k - 1], t.phase[k])
         };
-        let f = if p1 > p0 { ((p - p0).rem_euclid(1.0) / (p1 - p0)).clamp(0.0, 1.0) } else { 0.0 };
+        let f = if p1 > p0 {
+            ((p - p0).rem_euclid(1.0) / (p1 - p0)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         t.knee[i0] + f * (t.knee[i1] - t.knee[i0])
     }
 
@@ -320,8 +406,10 @@ impl KneeOutcome {
                     name.to_string(),
                     format!("{:.3}", r.crank_deg),
                     format!("{:.6}", r.knee_deg),
-                    r.peak_knee_torque_n_m.map_or(String::new(), |v| format!("{v:.6}")),
-                    r.no_load_knee_speed_rad_s.map_or(String::new(), |v| format!("{v:.6}")),
+                    r.peak_knee_torque_n_m
+                        .map_or(String::new(), |v| format!("{v:.6}")),
+                    r.no_load_knee_speed_rad_s
+                        .map_or(String::new(), |v| format!("{v:.6}")),
                     format!("{:.4}", r.mu_deg),
                 ]);
             }
@@ -329,11 +417,13 @@ impl KneeOutcome {
         t
     }
 
+    /// Capability for plotting: values above the cap (and unbounded ones) drawn at the cap.
     fn clip(&self, v: Option<f64>) -> f64 {
-        v.filter(|x| *x <= self.plot_cap()).unwrap_or(f64::NAN)
+        v.map_or(self.plot_cap(), |x| x.min(self.plot_cap()))
     }
 
-    /// Demand against capability over the gait cycle: (a) knee torque, (b) motor torque.
+    /// Demand against capability over the gait cycle: (a) knee torque, (b) utilisation
+    /// |demand|/capability, (c) motor torque.
     pub fn demand_figure(&self) -> Stack {
         let d = &self.design.check;
         let p = &self.paper.check.check;
@@ -341,64 +431,136 @@ impl KneeOutcome {
         let cap = |c: &crate::mechanism::drivetrain::CycleCheck| -> Vec<f64> {
             c.points
                 .iter()
-                .map(|q| self.clip(q.operating_point.as_ref().and_then(|o| o.joint_capability_n_m)))
+                .map(|q| {
+                    q.operating_point
+                        .as_ref()
+                        .map_or(f64::NAN, |o| self.clip(o.joint_capability_n_m))
+                })
+                .collect()
+        };
+        let util = |c: &crate::mechanism::drivetrain::CycleCheck| -> Vec<f64> {
+            c.points
+                .iter()
+                .map(|q| {
+                    q.operating_point.as_ref().map_or(f64::NAN, |o| {
+                        o.joint_capability_n_m
+                            .map_or(0.0, |cap| 100.0 * q.joint_torque_n_m.abs() / cap)
+                    })
+                })
                 .collect()
         };
         let demand: Vec<f64> = d.points.iter().map(|q| q.joint_torque_n_m.abs()).collect();
         let a = Figure::new(
             "knee_demand_a",
             format!(
-                "(a) knee torque: demand at {} kg against what the drive can give there",
+                "(a) knee torque at {} kg: demand and what the drive can give there",
                 fmt_num(self.gait.body_mass_kg, 4)
             ),
             Axis::new("gait cycle", "%"),
             Axis::new("knee torque magnitude", "N m"),
         )
         .with_series_in(Series::line("|demand|", pct.clone(), demand), (0, 0, 0))
-        .with_series_in(Series::line("capability, designed knee", pct.clone(), cap(d)), (0, 114, 178))
         .with_series_in(
-            Series::line("capability, Tables 4–5 (paper's chain)", pct.clone(), cap(p)).with_style(Style::Dashed),
+            Series::line("capability, designed knee", pct.clone(), cap(d)),
+            (0, 114, 178),
+        )
+        .with_series_in(
+            Series::line(
+                "capability, Tables 4–5 (paper's chain)",
+                pct.clone(),
+                cap(p),
+            )
+            .with_style(Style::Dashed),
             (213, 94, 0),
+        )
+        .with_hline(
+            format!(
+                "plot limit {} N·m (capability drawn here when above)",
+                fmt_num(self.plot_cap(), 3)
+            ),
+            self.plot_cap(),
         );
+        let b = Figure::new(
+            "knee_demand_b",
+            "(b) torque utilisation |demand| / capability (above 100 %: cannot walk)",
+            Axis::new("gait cycle", "%"),
+            Axis::new("utilisation", "%"),
+        )
+        .with_series_in(
+            Series::line("designed knee", pct.clone(), util(d)),
+            (0, 114, 178),
+        )
+        .with_series_in(
+            Series::line("Tables 4–5 (paper's chain)", pct.clone(), util(p))
+                .with_style(Style::Dashed),
+            (213, 94, 0),
+        )
+        .with_hline("100 %", 100.0);
         let motor: Vec<f64> = d
             .points
             .iter()
-            .map(|q| q.operating_point.as_ref().map_or(f64::NAN, |o| o.motor_torque_n_m.abs()))
+            .map(|q| {
+                q.operating_point
+                    .as_ref()
+                    .map_or(f64::NAN, |o| o.motor_torque_n_m.abs())
+            })
             .collect();
         let m = self.chain.drivetrain.motor();
-        let mut b = Figure::new(
-            "knee_demand_b",
-            "(b) motor torque the designed knee needs",
+        let mut c = Figure::new(
+            "knee_demand_c",
+            "(c) motor torque the designed knee needs",
             Axis::new("gait cycle", "%"),
             Axis::new("motor torque magnitude", "N m"),
         )
         .with_series_in(Series::line("|motor torque|", pct, motor), (0, 114, 178))
-        .with_hline(format!("peak {} N·m", fmt_num(m.peak_torque(), 3)), m.peak_torque())
-        .with_hline(format!("RMS {} N·m", fmt_num(d.rms_motor_torque_n_m, 3)), d.rms_motor_torque_n_m);
-        if let Some(c) = m.continuous_torque_n_m {
-            b = b.with_hline(format!("continuous {} N·m", fmt_num(c, 3)), c);
+        .with_hline(
+            format!("peak {} N·m", fmt_num(m.peak_torque(), 3)),
+            m.peak_torque(),
+        )
+        .with_hline(
+            format!(
+                "RMS over the cycle {} N·m",
+                fmt_num(d.rms_motor_torque_n_m, 3)
+            ),
+            d.rms_motor_torque_n_m,
+        );
+        if let Some(cont) = m.continuous_torque_n_m {
+            c = c.with_hline(format!("continuous rating {} N·m", fmt_num(cont, 3)), cont);
         }
-        Stack::new("knee_demand", vec![a, b])
+        Stack::new("knee_demand", vec![a, b, c])
     }
 
-    /// Knee torque capability against knee angle over a crank turn, with the demand.
+    /// Knee torque capability against knee angle over a crank turn, with the demand at the
+    /// designed linkage's knee angle at each gait phase.
     pub fn torque_angle_figure(&self) -> Figure {
         let series = |d: &DesignCheck| -> (Vec<f64>, Vec<f64>) {
             (
                 d.rom.iter().map(|r| r.knee_deg).collect(),
-                d.rom.iter().map(|r| self.clip(r.peak_knee_torque_n_m)).collect(),
+                d.rom
+                    .iter()
+                    .map(|r| {
+                        r.peak_knee_torque_n_m
+                            .filter(|t| *t <= self.plot_cap())
+                            .unwrap_or(f64::NAN)
+                    })
+                    .collect(),
             )
         };
         let (x1, y1) = series(&self.design);
         let (x2, y2) = series(&self.paper.check);
         let dx: Vec<f64> = self
             .design
+            .knee_deg
+            .iter()
+            .map(|q| q.unwrap_or(f64::NAN))
+            .collect();
+        let dy: Vec<f64> = self
+            .design
             .check
             .points
             .iter()
-            .map(|q| self.target_at(q.phase_pct / 100.0).to_degrees())
+            .map(|q| q.joint_torque_n_m.abs())
             .collect();
-        let dy: Vec<f64> = self.design.check.points.iter().map(|q| q.joint_torque_n_m.abs()).collect();
         Figure::new(
             "knee_torque_angle",
             format!(
@@ -408,9 +570,23 @@ impl KneeOutcome {
             Axis::new("knee angle (flexion +)", "deg"),
             Axis::new("knee torque", "N m"),
         )
-        .with_series_in(Series::line("designed knee", x1, y1).with_style(Style::Points), (0, 114, 178))
-        .with_series_in(Series::line("Tables 4–5, paper's chain", x2, y2).with_style(Style::Points), (213, 94, 0))
-        .with_series_in(Series::line("|demand| at the target knee angle", dx, dy).with_style(Style::LinePoints), (0, 0, 0))
+        .with_series_in(
+            Series::line("designed knee", x1, y1).with_style(Style::Points),
+            (0, 114, 178),
+        )
+        .with_series_in(
+            Series::line("Tables 4–5, paper's chain", x2, y2).with_style(Style::Points),
+            (213, 94, 0),
+        )
+        .with_series_in(
+            Series::line(
+                "|demand| over the cycle, at the designed knee's angle",
+                dx,
+                dy,
+            )
+            .with_style(Style::LinePoints),
+            (0, 0, 0),
+        )
     }
 
     /// The output files: `summary.json`, `report.html`, `cycle.csv`, `phases.csv`, `rom.csv`,
@@ -451,7 +627,10 @@ impl KneeOutcome {
         set.add("linkage.svg", linkage_svg.clone())?;
         set.add("linkage.png", draw_d.png().map_err(|e| internal(&e))?)?;
         set.add("table5_linkage.svg", table5_svg.clone())?;
-        set.add("table5_linkage.png", draw_p.png().map_err(|e| internal(&e))?)?;
+        set.add(
+            "table5_linkage.png",
+            draw_p.png().map_err(|e| internal(&e))?,
+        )?;
 
         let disc = self.cycloid.geometry();
         let checks = self.cycloid.checks();
@@ -471,9 +650,14 @@ impl KneeOutcome {
         let k = &self.design.check;
         let verdict = format!(
             "Designed knee: {}. The paper's design (Tables 4 and 5 with its chain): {}.",
-            k.verdict, self.paper.check.check.verdict
+            self.design.verdict.summary, self.paper.check.verdict.summary
         );
-        let mut reasons = Section::new(format!("Verdict: {}", k.verdict)).paragraph(verdict);
+        let mut reasons = Section::new(if self.design.verdict.walks {
+            "Verdict: the designed knee can walk"
+        } else {
+            "Verdict: the designed knee cannot walk as specified"
+        })
+        .paragraph(verdict);
         for r in &k.reasons {
             reasons = reasons.paragraph(format!("Designed knee: {r}."));
         }
@@ -518,16 +702,22 @@ impl KneeOutcome {
             self.synthesis_outcome.comparison_table(),
         );
         linkage.blocks.push(Block::Svg {
-            caption: format!("The designed linkage at {} poses over its knee range (ground frame, mm)", self.poses),
+            caption: format!(
+                "The designed linkage at {} poses over its knee range (ground frame, mm)",
+                self.poses
+            ),
             svg: linkage_svg,
         });
         linkage.blocks.push(Block::Svg {
-            caption: format!("Table 5's linkage at {} poses (ground frame, mm)", self.poses),
+            caption: format!(
+                "Table 5's linkage at {} poses (ground frame, mm)",
+                self.poses
+            ),
             svg: table5_svg,
         });
 
         let mut capability = Section::new("Demand against capability")
-            .paragraph("Capability is the largest knee torque the chain can give at each gait phase: at the linkage's pose there, at the motor's speed, in the direction the demand needs power to flow. It grows without bound where the linkage toggles (the ends of the knee's swing); the plots stop at 3 × the peak demand.");
+            .paragraph("Capability is the largest knee torque the chain can give at each gait phase: at the linkage's pose there, at the motor's speed, in the direction the demand needs power to flow. Where the knee back-drives the motor the losses help, so capability jumps by 1/η² when the power flow reverses. Capability grows without bound where the linkage toggles (the ends of the knee's swing); the plots draw it at 3 × the peak demand there.");
         capability.blocks.push(Block::Svg {
             caption: "Demand against capability over the gait cycle (knee_demand.svg)".into(),
             svg: demand_svg,
@@ -535,8 +725,14 @@ impl KneeOutcome {
         capability = capability
             .figure(&ta)
             .map_err(|e| internal(&e))?
-            .table("Designed knee: margins per gait phase (Perry 1992)", self.design_phase_table())
-            .table("Tables 4–5: margins per gait phase", Self::phase_table(&self.paper.check));
+            .table(
+                "Designed knee: margins per gait phase (Perry 1992)",
+                self.design_phase_table(),
+            )
+            .table(
+                "Tables 4–5: margins per gait phase",
+                Self::phase_table(&self.paper.check),
+            );
 
         let mut cycloid = Section::new("Cycloidal reducer").paragraph(cad_note);
         cycloid = cycloid.table("Disc", self.cycloid.summary_table());

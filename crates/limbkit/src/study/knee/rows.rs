@@ -71,7 +71,11 @@ pub fn paper_knee_torques() -> Result<PaperKneeTorques, Error> {
         .poses_at_rocker_angle(STANCE.1, Branch::Plus)
         .into_iter()
         .flatten()
-        .min_by(|a, b| (a.theta2 - STANCE.0).abs().total_cmp(&(b.theta2 - STANCE.0).abs()))
+        .min_by(|a, b| {
+            (a.theta2 - STANCE.0)
+                .abs()
+                .total_cmp(&(b.theta2 - STANCE.0).abs())
+        })
         .ok_or_else(|| internal("no Table 5 pose with θ3 = −π/2".into()))?;
     let vw_lever = fb
         .torque_ratio(&reach, KneeLink::Rocker)
@@ -165,11 +169,21 @@ mod tests {
     fn rows_have_the_expected_status() {
         let rows = knee_rows().unwrap();
         let get = |id: &str| rows.iter().find(|r| r.id == id).unwrap();
-        assert_eq!(get("seed000.sec31.cycloid_output_torque").status, Status::Match);
-        assert_eq!(get("seed000.sec31.belt_output_torque").status, Status::Match);
+        assert_eq!(
+            get("seed000.sec31.cycloid_output_torque").status,
+            Status::Match
+        );
+        assert_eq!(
+            get("seed000.sec31.belt_output_torque").status,
+            Status::Match
+        );
         let a = get("seed000.abstract.max_torque");
         assert_eq!(a.status, Status::Differs);
-        assert!(a.note.contains("83.93") && a.note.contains("84.63"), "{}", a.note);
+        assert!(
+            a.note.contains("83.93") && a.note.contains("84.63"),
+            "{}",
+            a.note
+        );
         let m = get("seed000.conclusions.body_mass");
         assert_eq!(m.status, Status::Differs);
         // 82.249 / 0.7 = 117.5 kg.

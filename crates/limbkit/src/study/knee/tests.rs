@@ -76,7 +76,10 @@ fn capability_matches_finite_differences_of_the_linkage() {
             _ => eta * 0.94 / g.abs(),
         };
         let got = op.joint_capability_n_m.unwrap();
-        assert!((got - want).abs() < 1e-5 * want, "{got} vs {want} at sample {k}");
+        assert!(
+            (got - want).abs() < 1e-5 * want,
+            "{got} vs {want} at sample {k}"
+        );
         // Power balance through the chain.
         let pm = op.motor_torque_n_m * op.motor_speed_rad_s;
         let pj = op.joint_torque_n_m * op.joint_speed_rad_s;
@@ -109,7 +112,10 @@ fn the_papers_design_fails_as_the_errata_say() {
     assert!((p.eq19_knee_torque_n_m - 82.249).abs() < 5e-4);
     assert!((p.virtual_work_knee_torque_n_m - 84.63).abs() < 5e-3);
     let all = p.failures.join("\n");
-    assert!(all.contains("k1_not_below_one") && all.contains("does not close"), "{all}");
+    assert!(
+        all.contains("k1_not_below_one") && all.contains("does not close"),
+        "{all}"
+    );
     assert!(all.contains("transmission angle"), "{all}");
 }
 
@@ -122,7 +128,10 @@ fn a_users_gait_file_replaces_the_target() {
     let s = load(&src(&text)).unwrap();
     assert_eq!(s.gait.file.as_deref(), Some("walk.csv"));
     let e = run(&s, None, &NoProgress).unwrap_err();
-    assert!(e.is_input_error() && e.to_string().contains("not supplied"), "{e}");
+    assert!(
+        e.is_input_error() && e.to_string().contains("not supplied"),
+        "{e}"
+    );
     let bytes = crate::gait::builtin::SCHWARTZ2008_CSV.as_bytes();
     let out = run(&s, Some(bytes), &NoProgress).unwrap();
     assert_eq!(out.gait.input, "walk.csv");
@@ -142,7 +151,13 @@ fn speed_and_thermal_limits_change_the_verdict() {
     );
     let out = run_text(&slow);
     assert_eq!(out.design.check.verdict, Verdict::CannotWalk);
-    assert!(out.design.check.reasons.iter().any(|r| r.contains("no-load")));
+    assert!(
+        out.design
+            .check
+            .reasons
+            .iter()
+            .any(|r| r.contains("no-load"))
+    );
     // A continuous rating of 0.01 N·m is far below any walking RMS.
     let hot = light().replace(
         "# continuous_torque = \"0.35 N m\"",
@@ -192,7 +207,7 @@ fn outputs_and_cad_gating() {
         assert!(files.get(f).is_some(), "{f} missing");
     }
     let html = String::from_utf8(files.get("report.html").unwrap().to_vec()).unwrap();
-    assert!(html.contains("The paper's design (Tables 4 and 5)"));
+    assert!(html.contains("design (Tables 4 and 5)"));
     // Table 4's e: the disc is invalid, its CAD files are withheld unless forced.
     let bad = light().replace("eccentricity = \"1.4 mm\"", "eccentricity = \"4 mm\"");
     let out = run_text(&bad);
@@ -217,9 +232,25 @@ fn bad_study_values_are_input_errors() {
     };
     bad("poses = 6", "poses = 60", "report.poses");
     bad("ratio = 4 ", "ratio = 0 ", "belt.ratio");
-    bad("body_mass = \"120 kg\"", "body_mass = \"-1 kg\"", "body_mass");
-    bad("# stall_torque = \"1.2 N m\"", "stall_torque = \"1.2 N m\"", "no_load_speed");
-    bad("efficiency = \"95 %\"", "efficiency = \"120 %\"", "knee bearing");
+    bad(
+        "body_mass = \"120 kg\"",
+        "body_mass = \"-1 kg\"",
+        "body_mass",
+    );
+    bad(
+        "# stall_torque = \"1.2 N m\"",
+        "stall_torque = \"1.2 N m\"",
+        "no_load_speed",
+    );
+    bad(
+        "efficiency = \"95 %\"",
+        "efficiency = \"120 %\"",
+        "knee bearing",
+    );
     bad("lobes = 12", "lobes = 12\nteeth = 3", "teeth");
-    bad("builtin = \"schwartz2008-free\"", "builtin = \"moon\"", "moon");
+    bad(
+        "builtin = \"schwartz2008-free\"",
+        "builtin = \"moon\"",
+        "moon",
+    );
 }
