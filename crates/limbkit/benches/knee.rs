@@ -1,6 +1,13 @@
 //! The knee study with no arguments (`limbkit knee study`): the whole pipeline (gait target,
 //! 10 PSO runs of the four-bar synthesis, cycloid, chain, demand check, the paper's design), and
 //! the same with every output file rendered (`--out`), plus the drivetrain's cycle check alone.
+//!
+//! Target (issue 7): `limbkit knee study` with no arguments in under 2 s (release).
+//! Run: `cargo bench -p limbkit --bench knee`.
+//!
+//! Past figures (medians, 2-core shared dev machine, 2026-12-12): run 262 ms, run + all
+//! outputs (plots, drawings, CAD, reports) 528 ms, cycle check of 100 samples 7.5 µs. The CLI
+//! end to end (`time limbkit knee study --out DIR`, release) took 0.42–0.63 s wall.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use limbkit::mechanism::drivetrain::check::{CycleSample, SamplePose, check};
