@@ -391,6 +391,31 @@ mod tests {
     }
 
     #[test]
+    fn own_moments_are_preferred_under_auto() {
+        let s = GaitSection {
+            builtin: Some("treadmill".into()),
+            ..GaitSection::default()
+        };
+        let g = s.load(None).unwrap();
+        let own = g.own_moments.clone().unwrap();
+        let d = DemandSection {
+            body_mass: Mass::from_si(67.2),
+            knee_moment: MomentChoice::Auto,
+        };
+        assert_eq!(d.moment_curve(&g).unwrap(), own);
+        // The measured per-stride peaks bracket the mean curve's peak.
+        let m = g.targets.knee_moment_demand();
+        assert!(own.peak_abs() <= m.high_n_m_per_kg + 1e-12);
+        let e = GaitSection {
+            cycle_time: Some(Time::from_si(1.0)),
+            ..s
+        }
+        .load(None)
+        .unwrap_err();
+        assert!(e.to_string().contains("own stride time"));
+    }
+
+    #[test]
     fn a_users_file_replaces_the_target() {
         let s = GaitSection {
             file: Some("schwartz.csv".into()),

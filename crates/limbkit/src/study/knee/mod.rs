@@ -441,6 +441,9 @@ pub struct KneeOutcome {
     synthesis_outcome: SynthesisOutcome,
     #[serde(skip)]
     target: KneeTarget,
+    /// The target's knee speed at the cycle samples (rad/s), if the target has one.
+    #[serde(skip)]
+    target_speed: Option<Vec<f64>>,
     #[serde(skip)]
     poses: usize,
     #[serde(skip)]
@@ -833,6 +836,10 @@ pub fn run(
         paper,
         synthesis_outcome: so,
         target,
+        target_speed: gait
+            .targets
+            .knee_speed_curve()
+            .map(|c| (0..n).map(|k| c.at_phase(k as f64 / n as f64)).collect()),
         poses: r.poses,
         spec,
     })
@@ -920,11 +927,13 @@ fn paper_design(
         crate::report::fmt_num(torques.eq19, 5),
         crate::report::fmt_num(torques.virtual_work, 5)
     ));
-    failures.push(format!(
-        "over the gait cycle at {} kg the paper's chain and Table 5 (at its best crank phase): {}",
-        crate::report::fmt_num(mass, 4),
-        check.check.verdict
-    ));
+    if check.check.verdict != Verdict::Walks {
+        failures.push(format!(
+            "over the gait cycle at {} kg the paper's chain and Table 5 (at its best crank phase): {}",
+            crate::report::fmt_num(mass, 4),
+            check.check.verdict
+        ));
+    }
     Ok(PaperDesign {
         cycloid: t4.validation.clone(),
         check,

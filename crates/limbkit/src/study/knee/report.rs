@@ -314,6 +314,8 @@ impl KneeOutcome {
             "motor_torque_n_m",
             "motor_speed_rpm",
             "power_flow",
+            "target_knee_speed_deg_s",
+            "linkage_knee_speed_deg_s",
             "table5_knee_deg",
             "table5_capability_n_m",
         ]);
@@ -423,7 +425,7 @@ impl KneeOutcome {
     }
 
     /// Demand against capability over the gait cycle: (a) knee torque, (b) utilisation
-    /// |demand|/capability, (c) motor torque.
+    /// |demand|/capability, (c) motor torque, (d) knee speed.
     pub fn demand_figure(&self) -> Stack {
         let d = &self.design.check;
         let p = &self.paper.check.check;
@@ -527,7 +529,43 @@ impl KneeOutcome {
         if let Some(cont) = m.continuous_torque_n_m {
             c = c.with_hline(format!("continuous rating {} N·m", fmt_num(cont, 3)), cont);
         }
-        Stack::new("knee_demand", vec![a, b, c])
+        let speed = |c: &crate::mechanism::drivetrain::CycleCheck| -> Vec<f64> {
+            c.points
+                .iter()
+                .map(|q| {
+                    q.operating_point
+                        .as_ref()
+                        .map_or(f64::NAN, |o| o.joint_speed_rad_s.to_degrees())
+                })
+                .collect()
+        };
+        let pct: Vec<f64> = d.points.iter().map(|q| q.phase_pct).collect();
+        let mut e = Figure::new(
+            "knee_demand_d",
+            "(d) knee speed: the gait's and what each linkage makes of the constant-speed crank",
+            Axis::new("gait cycle", "%"),
+            Axis::new("knee speed (flexion +)", "deg/s"),
+        );
+        if let Some(w) = &self.target_speed {
+            e = e.with_series_in(
+                Series::line(
+                    "target",
+                    pct.clone(),
+                    w.iter().map(|x| x.to_degrees()).collect(),
+                ),
+                (0, 0, 0),
+            );
+        }
+        let e = e
+            .with_series_in(
+                Series::line("designed knee", pct.clone(), speed(d)),
+                (0, 114, 178),
+            )
+            .with_series_in(
+                Series::line("Table 5", pct, speed(p)).with_style(Style::Dashed),
+                (213, 94, 0),
+            );
+        Stack::new("knee_demand", vec![a, b, c, e])
     }
 
     /// Knee torque capability against knee angle over a crank turn, with the demand at the
