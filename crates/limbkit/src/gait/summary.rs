@@ -252,7 +252,7 @@ pub struct MomentDemand {
 }
 
 impl MomentDemand {
-    /// The walking range 0.3–0.7 N·m/kg of seed 000's introduction (citing its reference [2]).
+    /// The walking range 0.3–0.7 N·m/kg of seed 000's introduction (citing its reference \[2\]).
     pub fn normative_walking() -> Self {
         Self {
             peak_n_m_per_kg: 0.7,

@@ -2,7 +2,7 @@
 //!
 //! Every study has an embedded default study file (the paper's case, compiled in with
 //! `include_str!`), so it runs with no input; a user's own TOML file replaces it. Units in study
-//! files are explicit (see [`crate::units`]), unknown keys are rejected (see [`file`]).
+//! files are explicit (see [`crate::units`]), unknown keys are rejected (see [`mod@file`]).
 //!
 //! * [`battery`]: battery runtime and steps per charge (seed 001 Section 8, Table 7).
 //! * [`cycloid`]: a cycloidal disc: validation, loads, efficiency, CAD (seed 000 Table 4).

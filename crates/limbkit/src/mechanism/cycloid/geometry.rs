@@ -206,7 +206,7 @@ impl CycloidDisc {
     /// [`CycloidError::InvalidParameter`] for lobes < 2, a non-finite length, `D ≤ 0`, `e ≤ 0`,
     /// `ε ≤ 0` or `ε ≥ R`, thickness ≤ 0, a negative clearance, bore or web, a non-positive
     /// output pin radius or hole circle. Geometric problems of a well-formed design (loops,
-    /// undercut, thin webs) are not errors but findings of [`super::validate`].
+    /// undercut, thin webs) are not errors but findings of [`super::validate()`].
     pub fn new(spec: &DiscSpec) -> Result<Self, CycloidError> {
         if !(2..=MAX_LOBES).contains(&spec.lobes) {
             return Err(CycloidError::InvalidParameter {

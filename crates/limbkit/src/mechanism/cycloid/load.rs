@@ -2,7 +2,7 @@
 //! the paper itself only states an efficiency of 0.89).
 //!
 //! **Contact forces** follow the classic rigid-body/linear-contact assumption of Malhotra &
-//! Parameswaran (1983, Mech. Mach. Theory 18, 491–499; the paper's ref. [68]) and Blanche & Yang
+//! Parameswaran (1983, Mech. Mach. Theory 18, 491–499; the paper's ref. \[68\]) and Blanche & Yang
 //! (1989, J. Mech. Transm. Autom. Des. 111, 183–190): with no clearances, every contact normal
 //! passes through the pitch point `W` (on the line from the ring centre `O` through the disc
 //! centre `C`, at `|OW| = eN`, `|CW| = en`); under load the disc turns by a small angle, so the
@@ -20,7 +20,7 @@
 //!
 //! **Efficiency** is a named [`EfficiencyModel`]: a constant (the paper's 0.89), or the
 //! sensitivity (Willis/Kreines) form that Sensinger (2013, J. Mech. Des. 135, 071006; the paper's
-//! ref. [62]) applies to cycloid drives after Del Castillo (2002): with basic (eccentric-fixed)
+//! ref. \[62\]) applies to cycloid drives after Del Castillo (2002): with basic (eccentric-fixed)
 //! mesh efficiency `η₀`, ring fixed `η = η₀/(N − nη₀)`, carrier fixed `η = 1/(N − nη₀)`. The
 //! friction-based `η₀` is limbkit's: the Coulomb sliding loss `μ Σ F_j v_j` at bare (non-rolling)
 //! pins, with the forces above and the sliding speed of the disc relative to the ring about `W`,

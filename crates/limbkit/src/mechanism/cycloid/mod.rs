@@ -19,12 +19,12 @@
 //! Table 4 itself is **not a valid disc** (ERRATA item 4): `e = 4 mm` with `R = 27.3 mm`,
 //! `N = 13` gives the shortening coefficient `K1 = eN/R = 1.905 > 1`, a looped pin-centre locus
 //! whose minimum radius of curvature (0.94 mm) is below the roller radius (undercut).
-//! [`validate`] reports exactly these findings, each naming the parameter to change and a
+//! [`validate()`] reports exactly these findings, each naming the parameter to change and a
 //! value that passes; `e = 1.4 mm` (K1 = 0.667, ρ_min = 6.99 mm, d_h = 9.15 mm) is valid.
 //!
 //! * [`geometry`]: [`DiscSpec`] (what the user gives), [`CycloidDisc`] (resolved, checked
 //!   parameters; locus, profile, curvature, ratios, the disc pair, output holes, bore).
-//! * [`validate`]: [`Validation`] with [`Finding`]s: K1, Eq 3's denominator, undercut in closed
+//! * [`validate()`]: [`Validation`] with [`Finding`]s: K1, Eq 3's denominator, undercut in closed
 //!   form and on the sampled profile, self-intersections and cusps, ring-pin overlap, webs.
 //! * [`load`]: pin contact forces for an output torque, Hertz contact stress, efficiency models.
 //! * [`export`]: the engineering drawing (SVG, PNG), DXF (R12), STL (extruded disc), CSV.

@@ -355,7 +355,10 @@ impl DesignVerdict {
             why.push("the cycloidal disc is invalid".to_string());
         }
         if !broken.is_empty() {
-            why.push(format!("the linkage breaks: {}", broken.join(", ")));
+            why.push(format!(
+                "the linkage breaks the constraint(s) {}",
+                broken.join(", ")
+            ));
         }
         let drive_text = match drive {
             Verdict::Walks => "the drive meets the demand over the whole cycle",
