@@ -6,8 +6,10 @@
 //! (exit code 1). Outcomes such as "the optimizer stopped at its generation limit" are not errors;
 //! they are status enums in the modules that produce them.
 
+use crate::actuator::ActuatorError;
 use crate::chain::ChainError;
 use crate::gait::GaitError;
+use crate::materials::MaterialsError;
 use crate::mechanism::cycloid::CycloidError;
 use crate::optimize::OptimizeError;
 use crate::report::output::OutputError;
@@ -72,6 +74,12 @@ pub enum Error {
     /// IK target, bad URDF).
     #[error(transparent)]
     Chain(#[from] ChainError),
+    /// A motor, gearbox, controller or simulation parameter is invalid.
+    #[error(transparent)]
+    Actuator(#[from] ActuatorError),
+    /// An infill table (link masses, joint stiffness) is unusable or lacks a row.
+    #[error(transparent)]
+    Materials(#[from] MaterialsError),
     /// Something that should not happen did: a bug in limbkit, not in the input.
     #[error("internal error: {0}")]
     Internal(String),
@@ -87,6 +95,8 @@ impl Error {
             Error::Output(e) => e.is_input_error(),
             Error::Cycloid(e) => e.is_input_error(),
             Error::Chain(e) => e.is_input_error(),
+            Error::Actuator(e) => e.is_input_error(),
+            Error::Materials(_) => true,
             Error::Internal(_) => false,
         }
     }

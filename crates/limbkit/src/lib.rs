@@ -24,7 +24,9 @@
 //!
 //! ## Modules
 //! * [`units`]: quantities with units, parsed at the boundary.
-//! * [`actuator`]: battery (and, with the leg study, motors, gears, PID, power).
+//! * [`actuator`]: DC motor, gearbox, discrete PID, electrical power, closed-loop simulation,
+//!   battery (seed 001 Sections 5–8).
+//! * [`materials`]: 3D-print infill tables: link masses and joint stiffness (seed 001 Tables 3–4).
 //! * [`gait`]: gait recordings → strides, mean ± SD curves, design targets (seed 000 Fig. 6).
 //! * [`mechanism`]: the knee drive's mechanisms: the cycloidal reducer ([`mechanism::cycloid`]).
 //! * [`optimize`]: particle swarm optimisation (constraints, levels, repeats), exhaustive oracle.
@@ -38,6 +40,7 @@ pub mod actuator;
 pub mod chain;
 pub mod error;
 pub mod gait;
+pub mod materials;
 pub mod mechanism;
 pub mod optimize;
 pub mod progress;

@@ -7,12 +7,15 @@
 //! * [`battery`]: battery runtime and steps per charge (seed 001 Section 8, Table 7).
 //! * [`cycloid`]: a cycloidal disc: validation, loads, efficiency, CAD (seed 000 Table 4).
 //! * [`chain`]: reproduction rows of seed 001 Section 2 (IK, dynamics and Table 2 errata).
+//! * [`leg`]: the leg energy study: DC motors under PID, energy per cycle, infill optimisation,
+//!   battery life (seed 001 Sections 5–8, Tables 3–7).
 //! * [`reproduce`]: runs every built-in paper study and compares with the printed values.
 
 pub mod battery;
 pub mod chain;
 pub mod cycloid;
 pub mod file;
+pub mod leg;
 pub mod reproduce;
 
 /// The text of a study file and where it came from.

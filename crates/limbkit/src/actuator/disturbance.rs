@@ -1,0 +1,735 @@
+//! The load-disturbance mode made fast for design search: everything that does not depend on
+//! the link masses is computed once per trajectory, drive and setting; a mass design then costs
+//! a few flops per substep (stepped engine) or a few hundred flops in all (superposition).
+//!
+//! **Why it can be fast.** Inverse dynamics are linear in each link's inertial parameters, so a
+//! design whose link `i` has its mass and inertia tensor scaled by `s_i` (COM unchanged) loads
+//! joint `j` with `τ_j(t) = Σ_i s_i B_ji(t)`, where `B(t)` is the per-link torque split of the
+//! rigid-body model along the desired trajectory ([`crate::chain::Chain::torque_by_link_into`]).
+//! [`LoadDisturbanceModel::new`] evaluates `B` at every RK4 stage time once, and builds each
+//! motor's RK4 substep as a fixed linear map ([`super::sim::Rk4Map`]).
+//!
+//! **Stepped engine** ([`LoadDisturbanceModel::simulate`]): the full closed loop (PID with its
+//! clamp and anti-windup, RK4 map per substep, trapezoid energies) with `τ_j` formed from `B`
+//! on the fly; no RNEA, no allocation. It produces every figure of
+//! [`super::sim::SimOutcome`] and, on request, the time series.
+//!
+//! **Superposition** ([`LoadDisturbanceModel::evaluate`]): while no PID output reaches the
+//! voltage limit (`|u'_k| ≤ V` at every sample, see [`super::pid`]), the controller, the motor
+//! and the RK4 recursion are all linear, so every signal of joint `j` is affine in the scales:
+//! `y(s) = y⁰ + Σ_i s_i yⁱ`, where `y⁰` is the response to the reference alone (rest start on
+//! the trajectory, no load) and `yⁱ` the response to link `i`'s load alone (zero reference,
+//! zero start). The model simulates these `n + 1` responses once (without the clamp) and keeps
+//! (a) `max_k |u'ᵃ_k|` and `max_k |eᵃ_k|`, (b) the per-sample `u'ᵃ_k` and `eᵃ_k`, and (c) the
+//! trapezoid Gram sums `Σ w vᵃ iᵇ`, `Σ w iᵃ iᵇ`, `Σ w ωᵃ iᵇ` over the substep grid. With
+//! `s̃ = (1, s_1, …, s_n)`, a design's energies are then the quadratic forms
+//! `E_T = h s̃ᵀ T s̃`, `E_R = h Ra s̃ᵀ R s̃`, `E_E = h Kb s̃ᵀ W s̃`, `E_L = E_T − E_R − E_E`. The
+//! linear regime is certified per joint: first by the bound `Σ_a |s̃_a| max_k |u'ᵃ_k| ≤ V`,
+//! else exactly sample by sample; a joint that leaves it (the clamp acts), a clipped
+//! regeneration setting, or an unstable loop (non-finite responses) is simulated by the stepped
+//! engine instead. Both paths give the same numbers to round-off (tested against the plain
+//! RNEA-calling reference [`super::sim::simulate_reference`]).
+
+use serde::Serialize;
+
+use super::ActuatorError;
+use super::power::{EnergyParts, Regeneration};
+use super::sim::{
+    ActuatorResult, Divergence, DriveSpec, Feedforward, Grid, JointReference, JointTrace, Mode,
+    Rk4Map, SimOutcome, SimSettings, SimStatus, Trace, feedforward_ld, run_joint,
+};
+use crate::chain::{Chain, MAX_DOF};
+use crate::trajectory::Trajectory;
+
+/// A response larger than this (in any signal) marks the unclamped loop as unstable.
+const UNSTABLE: f64 = 1e12;
+/// Relative margin below the voltage limit within which superposition is not trusted.
+const MARGIN: f64 = 1e-9;
+
+/// The superposition data of one joint (`n + 1` responses, index `a = 0` the reference).
+#[derive(Debug, Clone, PartialEq)]
+struct JointSuperposition {
+    /// `u'ᵃ_k`, k-major: `u[k * (n + 1) + a]`, k = 0..N−1.
+    u: Vec<f64>,
+    /// `eᵃ_k`, k = 0..=N.
+    e: Vec<f64>,
+    /// `max_k |u'ᵃ_k|`.
+    umax: Vec<f64>,
+    /// `max_k |eᵃ_k|`.
+    emax: Vec<f64>,
+    /// Gram sums (n+1)², row-major: `Σ w vᵃ iᵇ`.
+    gt: Vec<f64>,
+    /// `Σ w iᵃ iᵇ`.
+    gr: Vec<f64>,
+    /// `Σ w ωᵃ iᵇ`.
+    ge: Vec<f64>,
+}
+
+/// How one joint of a design was evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EvalPath {
+    /// Quadratic forms of the precomputed responses (linear regime certified).
+    Superposition,
+    /// The stepped closed-loop engine.
+    Stepped,
+}
+
+/// A design's energies from [`LoadDisturbanceModel::evaluate`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DesignEnergy {
+    /// Joints used (the first `n` entries of the arrays).
+    pub joints: usize,
+    /// Completed, poor tracking, or diverged (then the energies are NaN-free zeros and
+    /// `total_energy_j` is `None`).
+    pub status: SimStatus,
+    /// Energy per joint under the regeneration setting (J).
+    pub energy_j: [f64; MAX_DOF],
+    /// Resistive part per joint (J).
+    pub resistive_j: [f64; MAX_DOF],
+    /// Inductive part per joint (J).
+    pub inductive_j: [f64; MAX_DOF],
+    /// EMF part per joint (J).
+    pub emf_j: [f64; MAX_DOF],
+    /// Largest tracking error per joint (rad).
+    pub max_tracking_error_rad: [f64; MAX_DOF],
+    /// How each joint was evaluated.
+    pub path: [EvalPath; MAX_DOF],
+    /// `false` where `max_tracking_error_rad` is the superposition bound (below the tracking
+    /// tolerance), not the exact maximum (see [`LoadDisturbanceModel::evaluate_with`]).
+    pub tracking_exact: [bool; MAX_DOF],
+    /// Σ energy (J), `None` if diverged.
+    pub total_energy_j: Option<f64>,
+}
+
+/// Precomputed load-disturbance model of one chain, trajectory, drive set and settings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadDisturbanceModel {
+    n: usize,
+    grid: Grid,
+    settings: SimSettings,
+    drives: Vec<DriveSpec>,
+    maps: Vec<Rk4Map>,
+    /// `θ_d(t_k)` per joint, k = 0..=N.
+    theta: Vec<Vec<f64>>,
+    /// Mass-independent feed-forward per joint, k = 0..N−1 (V).
+    ff0: Vec<Vec<f64>>,
+    /// Per-link torque split at every stage point: `basis[(idx * n + j) * n + i]` (N·m).
+    basis: Vec<f64>,
+    /// `None` for a joint whose unclamped loop is unstable or when regeneration is clipped.
+    sup: Vec<Option<JointSuperposition>>,
+}
+
+fn param(field: &str, value: impl std::fmt::Display, reason: &str) -> ActuatorError {
+    ActuatorError::Parameter {
+        field: field.to_string(),
+        value: value.to_string(),
+        reason: reason.to_string(),
+    }
+}
+
+impl LoadDisturbanceModel {
+    /// Precomputes the model: the desired trajectory and the per-link torque split at every
+    /// RK4 stage time, the RK4 maps, and (credited regeneration) the superposition responses.
+    ///
+    /// # Errors
+    /// [`ActuatorError::Parameter`] for drives that do not fit the chain (one per joint, no
+    /// rotor in the chain model), invalid drives or settings, or a trajectory whose span is not
+    /// a whole number of sample times.
+    pub fn new(
+        chain: &Chain,
+        trajectory: &Trajectory,
+        drives: &[DriveSpec],
+        settings: &SimSettings,
+    ) -> Result<Self, ActuatorError> {
+        let n = chain.dof();
+        if drives.len() != n || trajectory.dof() != n {
+            return Err(param(
+                "drives",
+                drives.len(),
+                &format!(
+                    "need one drive and one trajectory profile per joint ({n}; the trajectory has {})",
+                    trajectory.dof()
+                ),
+            ));
+        }
+        for (j, d) in drives.iter().enumerate() {
+            d.validate(&format!("drive[{j}]"))?;
+        }
+        if let Some(j) = chain.joints().iter().position(|j| j.rotor.is_some()) {
+            return Err(param(
+                &format!("chain joint[{j}].rotor"),
+                "set",
+                "the drive model carries the rotor inertia and gear ratio itself; remove the chain model's rotor",
+            ));
+        }
+        let grid = Grid::new(trajectory, settings)?;
+        let npts = grid.stage_points();
+        let (mut q, mut qd, mut qdd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let mut basis = vec![0.0; npts * n * n];
+        let nsub2 = 2 * grid.substeps;
+        let mut theta = vec![vec![0.0; grid.steps + 1]; n];
+        let mut ff0 = vec![vec![0.0; grid.steps]; n];
+        for idx in 0..npts {
+            trajectory.eval_into(grid.stage_time(idx), &mut q, &mut qd, &mut qdd);
+            chain
+                .torque_by_link_into(&q, &qd, &qdd, &mut basis[idx * n * n..(idx + 1) * n * n])
+                .map_err(|e| param("chain", chain.name(), &e.to_string()))?;
+            if idx % nsub2 == 0 {
+                let k = idx / nsub2;
+                for j in 0..n {
+                    theta[j][k] = q[j];
+                    if k < grid.steps {
+                        ff0[j][k] =
+                            feedforward_ld(settings.feedforward, &drives[j], qd[j], qdd[j], 0.0);
+                    }
+                }
+            }
+        }
+        if basis.iter().any(|b| !b.is_finite()) {
+            return Err(param(
+                "trajectory",
+                "",
+                "the rigid-body torques along it are not finite",
+            ));
+        }
+        let maps = drives.iter().map(|d| Rk4Map::new(d, grid.h())).collect();
+        let mut model = Self {
+            n,
+            grid,
+            settings: *settings,
+            drives: drives.to_vec(),
+            maps,
+            theta,
+            ff0,
+            basis,
+            sup: vec![None; n],
+        };
+        if settings.regeneration == Regeneration::Credited {
+            for j in 0..n {
+                model.sup[j] = model.superpose(j);
+            }
+        }
+        Ok(model)
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.n
+    }
+
+    /// The time grid.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &SimSettings {
+        &self.settings
+    }
+
+    /// The drives.
+    pub fn drives(&self) -> &[DriveSpec] {
+        &self.drives
+    }
+
+    /// `true` if joint `j`'s unclamped loop is stable and superposition is available for it.
+    pub fn superposition_available(&self, j: usize) -> bool {
+        self.sup.get(j).is_some_and(Option::is_some)
+    }
+
+    /// Joint `j`'s load at stage point `idx` for scales `s` (N·m).
+    #[inline(always)]
+    fn load(&self, j: usize, s: &[f64], idx: usize) -> f64 {
+        let n = self.n;
+        let b = &self.basis[(idx * n + j) * n..(idx * n + j + 1) * n];
+        let mut t = 0.0;
+        for i in 0..n {
+            t += s[i] * b[i];
+        }
+        t
+    }
+
+    /// Runs the stepped engine for joint `j` with the load formed from the basis (a 3-link
+    /// specialisation for the prosthesis, the general form otherwise).
+    fn run_stepped(
+        &self,
+        j: usize,
+        scale: &[f64],
+        reference: &JointReference<'_>,
+        trace: Option<JointTrace<'_>>,
+    ) -> Result<super::sim::JointRun, ActuatorError> {
+        let args = (&self.drives[j], &self.maps[j], &self.grid, &self.settings);
+        if self.n == 3 {
+            let (s0, s1, s2) = (scale[0], scale[1], scale[2]);
+            let basis = &self.basis;
+            run_joint(
+                j,
+                args.0,
+                args.1,
+                args.2,
+                args.3,
+                reference,
+                |idx| {
+                    let o = (idx * 3 + j) * 3;
+                    let b: &[f64; 3] = basis[o..o + 3].try_into().unwrap_or(&[0.0; 3]);
+                    s0 * b[0] + s1 * b[1] + s2 * b[2]
+                },
+                trace,
+            )
+        } else {
+            run_joint(
+                j,
+                args.0,
+                args.1,
+                args.2,
+                args.3,
+                reference,
+                |idx| self.load(j, scale, idx),
+                trace,
+            )
+        }
+    }
+
+    /// The `n + 1` unclamped responses of joint `j` (module documentation); `None` if they
+    /// are not finite (unstable loop).
+    fn superpose(&self, j: usize) -> Option<JointSuperposition> {
+        let n = self.n;
+        let na = n + 1;
+        let d = &self.drives[j];
+        let map = &self.maps[j];
+        let m = &d.motor;
+        let gb = d.gearbox.ratio;
+        let g = &d.gains;
+        let ts = self.grid.ts;
+        let tf = self.settings.derivative_filter_s.unwrap_or(0.0);
+        let ki_ts = g.ki_v_per_rad_s * ts;
+        let steps = self.grid.steps;
+        let nsub = self.grid.substeps;
+        let geff = gb * d.gearbox.efficiency;
+        let model_ff = self.settings.feedforward == Feedforward::Model;
+        // States, PID memories per response.
+        let mut x = vec![[0.0; 3]; na];
+        x[0][2] = gb * self.theta[j][0];
+        let mut sum = vec![0.0; na];
+        let mut e_prev: Vec<Option<f64>> = vec![None; na];
+        let mut d_prev = vec![0.0; na];
+        let mut out = JointSuperposition {
+            u: vec![0.0; steps * na],
+            e: vec![0.0; (steps + 1) * na],
+            umax: vec![0.0; na],
+            emax: vec![0.0; na],
+            gt: vec![0.0; na * na],
+            gr: vec![0.0; na * na],
+            ge: vec![0.0; na * na],
+        };
+        let mut v = vec![0.0; na];
+        let mut loads = vec![[0.0; 3]; na];
+        let gram = |out: &mut JointSuperposition, x: &[[f64; 3]], v: &[f64], w: f64| {
+            for a in 0..na {
+                for b in 0..na {
+                    out.gt[a * na + b] += w * v[a] * x[b][0];
+                    out.gr[a * na + b] += w * x[a][0] * x[b][0];
+                    out.ge[a * na + b] += w * x[a][1] * x[b][0];
+                }
+            }
+        };
+        for k in 0..steps {
+            let base = 2 * k * nsub;
+            for a in 0..na {
+                let reference = if a == 0 { self.theta[j][k] } else { 0.0 };
+                let e = reference - x[a][2] / gb;
+                let ep = e_prev[a].unwrap_or(e);
+                let de = g.kd_v_s_per_rad * (e - ep);
+                let dd = if tf > 0.0 {
+                    (tf * d_prev[a] + de) / (tf + ts)
+                } else {
+                    de / ts
+                };
+                sum[a] += e;
+                let ff = if a == 0 {
+                    self.ff0[j][k]
+                } else if model_ff {
+                    // The Model feed-forward's load term, linear in link a's load.
+                    m.resistance_ohm * self.basis[(base * n + j) * n + (a - 1)]
+                        / (geff * m.torque_constant_n_m_per_a)
+                } else {
+                    0.0
+                };
+                v[a] = g.kp_v_per_rad * e + ki_ts * sum[a] + dd + ff;
+                e_prev[a] = Some(e);
+                d_prev[a] = dd;
+                out.u[k * na + a] = v[a];
+                out.e[k * na + a] = e;
+                out.umax[a] = out.umax[a].max(v[a].abs());
+                out.emax[a] = out.emax[a].max(e.abs());
+            }
+            for s in 0..nsub {
+                let idx = base + 2 * s;
+                let w = if s == 0 { 0.5 } else { 1.0 };
+                gram(&mut out, &x, &v, w);
+                loads[0] = [0.0; 3];
+                for a in 1..na {
+                    let i = a - 1;
+                    let bij = |p: usize| self.basis[(p * n + j) * n + i];
+                    loads[a] = [bij(idx), bij(idx + 1), bij(idx + 2)];
+                }
+                for a in 0..na {
+                    let l = loads[a];
+                    x[a] = map.apply(x[a], v[a], l[0], l[1], l[2]);
+                }
+            }
+            gram(&mut out, &x, &v, 0.5);
+            if x.iter()
+                .flatten()
+                .any(|c| !(c.is_finite() && c.abs() < UNSTABLE))
+            {
+                return None;
+            }
+        }
+        for a in 0..na {
+            let reference = if a == 0 { self.theta[j][steps] } else { 0.0 };
+            let e = reference - x[a][2] / gb;
+            out.e[steps * na + a] = e;
+            out.emax[a] = out.emax[a].max(e.abs());
+        }
+        let finite = out
+            .gt
+            .iter()
+            .chain(&out.gr)
+            .chain(&out.ge)
+            .chain(&out.umax)
+            .all(|v| v.is_finite() && v.abs() < UNSTABLE * UNSTABLE);
+        finite.then_some(out)
+    }
+
+    fn check_scale(&self, scale: &[f64]) -> Result<(), ActuatorError> {
+        if scale.len() != self.n {
+            return Err(param(
+                "mass scale",
+                scale.len(),
+                &format!("need one factor per link ({})", self.n),
+            ));
+        }
+        if let Some(i) = scale.iter().position(|s| !(s.is_finite() && *s >= 0.0)) {
+            return Err(param(
+                &format!("mass_scale[{i}]"),
+                scale[i],
+                "must be finite and non-negative",
+            ));
+        }
+        Ok(())
+    }
+
+    /// The stepped closed loop for mass scales `scale` (one factor per link, relative to the
+    /// chain's masses): every figure of [`SimOutcome`], and the time series if `trace`.
+    ///
+    /// # Errors
+    /// [`ActuatorError::Parameter`] for a wrong number of scales or a negative one.
+    pub fn simulate(&self, scale: &[f64], trace: bool) -> Result<SimOutcome, ActuatorError> {
+        self.check_scale(scale)?;
+        let n = self.n;
+        let mut tr = trace.then(|| Trace {
+            t_s: (0..self.grid.steps)
+                .map(|k| self.grid.control_time(k))
+                .collect(),
+            ..Trace::default()
+        });
+        let mut results = Vec::with_capacity(n);
+        let mut divergence: Option<Divergence> = None;
+        let mut simulated = self.grid.duration();
+        for j in 0..n {
+            let ff: Vec<f64>;
+            let feedforward: &[f64] = if self.settings.feedforward == Feedforward::Model {
+                let d = &self.drives[j];
+                let geff = d.gearbox.ratio * d.gearbox.efficiency;
+                let m = &d.motor;
+                ff = (0..self.grid.steps)
+                    .map(|k| {
+                        self.ff0[j][k]
+                            + m.resistance_ohm * self.load(j, scale, 2 * k * self.grid.substeps)
+                                / (geff * m.torque_constant_n_m_per_a)
+                    })
+                    .collect();
+                &ff
+            } else {
+                &self.ff0[j]
+            };
+            let reference = JointReference {
+                theta: &self.theta[j],
+                feedforward,
+            };
+            let mut cols: [Vec<f64>; 6] = Default::default();
+            let run = {
+                let [a, e, v, i, p, t] = &mut cols;
+                let jt = tr.as_ref().map(|_| JointTrace {
+                    actual: a,
+                    error: e,
+                    voltage: v,
+                    current: i,
+                    power: p,
+                    torque: t,
+                });
+                self.run_stepped(j, scale, &reference, jt)?
+            };
+            if let Some(t) = tr.as_mut() {
+                let [a, e, v, i, p, tq] = cols;
+                t.desired_rad
+                    .push(self.theta[j][..self.grid.steps].to_vec());
+                t.actual_rad.push(a);
+                t.error_rad.push(e);
+                t.voltage_v.push(v);
+                t.current_a.push(i);
+                t.power_w.push(p);
+                t.torque_nm.push(tq);
+                t.load_nm.push(
+                    (0..self.grid.steps)
+                        .map(|k| self.load(j, scale, 2 * k * self.grid.substeps))
+                        .collect(),
+                );
+            }
+            if let Some((t, reason)) = run.divergence {
+                if divergence.as_ref().is_none_or(|d| t < d.t_s) {
+                    divergence = Some(Divergence {
+                        joint: j,
+                        t_s: t,
+                        reason,
+                    });
+                }
+                simulated = simulated.min(run.simulated_s);
+            }
+            results.push(run.result);
+        }
+        if let Some(t) = tr.as_mut() {
+            // Trim every column to the common simulated length.
+            let len = t
+                .actual_rad
+                .iter()
+                .map(Vec::len)
+                .min()
+                .unwrap_or(0)
+                .min(t.t_s.len());
+            t.t_s.truncate(len);
+            for c in [
+                &mut t.desired_rad,
+                &mut t.actual_rad,
+                &mut t.error_rad,
+                &mut t.voltage_v,
+                &mut t.current_a,
+                &mut t.power_w,
+                &mut t.torque_nm,
+                &mut t.load_nm,
+            ] {
+                for col in c.iter_mut() {
+                    col.truncate(len);
+                }
+            }
+        }
+        Ok(SimOutcome::assemble(
+            Mode::LoadDisturbance,
+            &self.grid,
+            &self.settings,
+            results,
+            divergence,
+            simulated,
+            tr,
+        ))
+    }
+
+    /// A design's energies and tracking errors, by superposition where certified and by the
+    /// stepped engine otherwise (module documentation). Allocates nothing on the
+    /// superposition path.
+    ///
+    /// # Errors
+    /// [`ActuatorError::Parameter`] for a wrong number of scales or a negative one.
+    pub fn evaluate(&self, scale: &[f64]) -> Result<DesignEnergy, ActuatorError> {
+        self.evaluate_with(scale, true)
+    }
+
+    /// As [`LoadDisturbanceModel::evaluate`]; with `tracking = false` the superposition path
+    /// skips the per-sample tracking errors (the energies do not need them) and reports the
+    /// bound `Σ_a |s̃_a| max_k |eᵃ_k|` instead ([`DesignEnergy::tracking_exact`] is then
+    /// `false` for that joint); the status is still exact.
+    ///
+    /// # Errors
+    /// [`ActuatorError::Parameter`] for a wrong number of scales or a negative one.
+    pub fn evaluate_with(
+        &self,
+        scale: &[f64],
+        tracking: bool,
+    ) -> Result<DesignEnergy, ActuatorError> {
+        self.check_scale(scale)?;
+        let n = self.n;
+        let na = n + 1;
+        let mut st = [0.0; MAX_DOF + 1];
+        st[0] = 1.0;
+        st[1..na].copy_from_slice(scale);
+        let st = &st[..na];
+        let mut out = DesignEnergy {
+            joints: n,
+            status: SimStatus::Ok,
+            energy_j: [0.0; MAX_DOF],
+            resistive_j: [0.0; MAX_DOF],
+            inductive_j: [0.0; MAX_DOF],
+            emf_j: [0.0; MAX_DOF],
+            max_tracking_error_rad: [0.0; MAX_DOF],
+            path: [EvalPath::Superposition; MAX_DOF],
+            tracking_exact: [true; MAX_DOF],
+            total_energy_j: None,
+        };
+        let mut diverged = false;
+        let h = self.grid.h();
+        for j in 0..n {
+            let d = &self.drives[j];
+            let vlim = d.motor.supply_voltage_v * (1.0 - MARGIN);
+            let linear = self.sup[j].as_ref().filter(|sp| {
+                let bound: f64 = (0..na).map(|a| st[a].abs() * sp.umax[a]).sum();
+                bound <= vlim
+                    || (0..self.grid.steps).all(|k| {
+                        let u = &sp.u[k * na..(k + 1) * na];
+                        let mut v = 0.0;
+                        for a in 0..na {
+                            v += st[a] * u[a];
+                        }
+                        v.abs() <= vlim
+                    })
+            });
+            match linear {
+                Some(sp) => {
+                    let form = |g: &[f64]| {
+                        let mut acc = 0.0;
+                        for a in 0..na {
+                            let mut r = 0.0;
+                            for b in 0..na {
+                                r += g[a * na + b] * st[b];
+                            }
+                            acc += st[a] * r;
+                        }
+                        acc
+                    };
+                    let et = h * form(&sp.gt);
+                    let er = h * d.motor.resistance_ohm * form(&sp.gr);
+                    let ee = h * d.motor.back_emf_constant_v_s_per_rad * form(&sp.ge);
+                    out.energy_j[j] = et;
+                    out.resistive_j[j] = er;
+                    out.emf_j[j] = ee;
+                    out.inductive_j[j] = et - er - ee;
+                    let ebound: f64 = (0..na).map(|a| st[a].abs() * sp.emax[a]).sum();
+                    let tol = self.settings.tracking_tolerance_rad;
+                    let emax = if tracking || ebound > tol.min(self.settings.divergence_limit_rad) {
+                        exact_emax(sp, st, self.grid.steps).min(ebound)
+                    } else {
+                        out.tracking_exact[j] = false;
+                        ebound
+                    };
+                    if emax > self.settings.divergence_limit_rad {
+                        // The stepped engine stops there: use it for the exact outcome.
+                        diverged |= self.stepped_into(j, scale, &mut out)?;
+                    } else {
+                        out.max_tracking_error_rad[j] = emax;
+                    }
+                }
+                None => {
+                    diverged |= self.stepped_into(j, scale, &mut out)?;
+                }
+            }
+        }
+        if diverged {
+            out.status = SimStatus::Diverged;
+            out.total_energy_j = None;
+        } else {
+            if (0..n).any(|j| out.max_tracking_error_rad[j] > self.settings.tracking_tolerance_rad)
+            {
+                out.status = SimStatus::PoorTracking;
+            }
+            out.total_energy_j = Some(out.energy_j[..n].iter().sum());
+        }
+        Ok(out)
+    }
+
+    /// Joint `j` by the stepped engine into `out`; returns `true` if it diverged.
+    fn stepped_into(
+        &self,
+        j: usize,
+        scale: &[f64],
+        out: &mut DesignEnergy,
+    ) -> Result<bool, ActuatorError> {
+        let d = &self.drives[j];
+        let ff: Vec<f64>;
+        let feedforward: &[f64] = if self.settings.feedforward == Feedforward::Model {
+            let geff = d.gearbox.ratio * d.gearbox.efficiency;
+            let m = &d.motor;
+            ff = (0..self.grid.steps)
+                .map(|k| {
+                    self.ff0[j][k]
+                        + m.resistance_ohm * self.load(j, scale, 2 * k * self.grid.substeps)
+                            / (geff * m.torque_constant_n_m_per_a)
+                })
+                .collect();
+            &ff
+        } else {
+            &self.ff0[j]
+        };
+        let run = self.run_stepped(
+            j,
+            scale,
+            &JointReference {
+                theta: &self.theta[j],
+                feedforward,
+            },
+            None,
+        )?;
+        let ActuatorResult {
+            energy:
+                EnergyParts {
+                    energy_j,
+                    resistive_j,
+                    inductive_j,
+                    emf_j,
+                    ..
+                },
+            max_tracking_error_rad,
+            ..
+        } = run.result;
+        out.energy_j[j] = energy_j;
+        out.resistive_j[j] = resistive_j;
+        out.inductive_j[j] = inductive_j;
+        out.emf_j[j] = emf_j;
+        out.max_tracking_error_rad[j] = max_tracking_error_rad;
+        out.path[j] = EvalPath::Stepped;
+        Ok(run.divergence.is_some())
+    }
+
+    /// Largest `|τ_j|` of the rigid-body load over the control instants (N·m) for `scale`,
+    /// into `out` (one entry per joint).
+    ///
+    /// # Errors
+    /// [`ActuatorError::Parameter`] for a wrong number of scales or a negative one.
+    pub fn max_load_torque(&self, scale: &[f64], out: &mut [f64]) -> Result<(), ActuatorError> {
+        self.check_scale(scale)?;
+        let n = self.n;
+        out[..n].fill(0.0);
+        let stride = 2 * self.grid.substeps;
+        for k in 0..=self.grid.steps {
+            for (j, o) in out.iter_mut().enumerate().take(n) {
+                *o = o.max(self.load(j, scale, k * stride).abs());
+            }
+        }
+        Ok(())
+    }
+}
+
+/// `max_k |Σ_a s̃_a eᵃ_k|` over k = 0..=N.
+fn exact_emax(sp: &JointSuperposition, st: &[f64], steps: usize) -> f64 {
+    let na = st.len();
+    let mut m = 0.0_f64;
+    for k in 0..=steps {
+        let e = &sp.e[k * na..(k + 1) * na];
+        let mut v = 0.0;
+        for a in 0..na {
+            v += st[a] * e[a];
+        }
+        m = m.max(v.abs());
+    }
+    m
+}
