@@ -14,7 +14,7 @@ use limbkit::study::StudySource;
 #[derive(Debug, Parser)]
 #[command(name = "limbkit", version, about = "limbkit: design, simulate and optimise powered prosthetic legs", long_about = None)]
 #[command(
-    after_help = "Not yet built (planned, see ARCHITECTURE.md): fourbar, knee, leg.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
+    after_help = "Not yet built (planned, see ARCHITECTURE.md): fourbar, knee.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
 )]
 pub(crate) struct Cli {
     /// Hide progress bars.
@@ -39,6 +39,9 @@ pub(crate) enum Command {
     Optimize(crate::cmd::optimize::OptimizeArgs),
     /// Serial-chain kinematics, dynamics and stiffness of a DH/URDF model (seed 001 Section 2).
     Chain(crate::cmd::chain::ChainArgs),
+    /// Leg energy study: DC motors under PID, energy per gait cycle, infill optimisation,
+    /// battery life (seed 001 Sections 5-8).
+    Leg(crate::cmd::leg::LegArgs),
 }
 
 /// Arguments of `limbkit reproduce`.

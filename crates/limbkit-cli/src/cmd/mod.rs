@@ -4,6 +4,7 @@ mod battery;
 pub(crate) mod chain;
 pub(crate) mod cycloid;
 pub(crate) mod gait;
+pub(crate) mod leg;
 pub(crate) mod optimize;
 mod reproduce;
 
@@ -18,5 +19,6 @@ pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
         Command::Cycloid(a) => cycloid::run(&a),
         Command::Optimize(a) => optimize::run(&a, cli.quiet),
         Command::Chain(a) => chain::run(&a),
+        Command::Leg(a) => leg::run(&a, cli.quiet),
     }
 }

@@ -118,6 +118,8 @@ pub struct LoadDisturbanceModel {
     basis: Vec<f64>,
     /// `None` for a joint whose unclamped loop is unstable or when regeneration is clipped.
     sup: Vec<Option<JointSuperposition>>,
+    /// Spectral radius of each joint's unclamped loop ([`super::sim::loop_spectral_radius`]).
+    rho: Vec<f64>,
 }
 
 fn param(field: &str, value: impl std::fmt::Display, reason: &str) -> ActuatorError {
@@ -194,6 +196,10 @@ impl LoadDisturbanceModel {
             ));
         }
         let maps = drives.iter().map(|d| Rk4Map::new(d, grid.h())).collect();
+        let rho = drives
+            .iter()
+            .map(|d| super::sim::loop_spectral_radius(d, settings))
+            .collect();
         let mut model = Self {
             n,
             grid,
@@ -204,10 +210,13 @@ impl LoadDisturbanceModel {
             ff0,
             basis,
             sup: vec![None; n],
+            rho,
         };
         if settings.regeneration == Regeneration::Credited {
             for j in 0..n {
-                model.sup[j] = model.superpose(j);
+                if model.rho[j] <= super::sim::STABLE_RADIUS {
+                    model.sup[j] = model.superpose(j);
+                }
             }
         }
         Ok(model)
@@ -236,6 +245,27 @@ impl LoadDisturbanceModel {
     /// `true` if joint `j`'s unclamped loop is stable and superposition is available for it.
     pub fn superposition_available(&self, j: usize) -> bool {
         self.sup.get(j).is_some_and(Option::is_some)
+    }
+
+    /// Spectral radius of joint `j`'s unclamped discrete loop (> 1: unstable; such a joint's
+    /// runs end [`SimStatus::Diverged`] even when the voltage clamp keeps the states bounded).
+    pub fn spectral_radius(&self, j: usize) -> f64 {
+        self.rho.get(j).copied().unwrap_or(f64::NAN)
+    }
+
+    /// The divergence of the first unstable joint, if any.
+    fn instability(&self) -> Option<Divergence> {
+        let j = (0..self.n)
+            .find(|&j| self.rho[j].is_nan() || self.rho[j] > super::sim::STABLE_RADIUS)?;
+        Some(Divergence {
+            joint: j,
+            t_s: self.grid.t0,
+            reason: format!(
+                "the PID-motor loop of joint {} is unstable (spectral radius {:.4} per sample > 1): the gains do not suit this motor; the voltage clamp only bounds the oscillation",
+                j + 1,
+                self.rho[j]
+            ),
+        })
     }
 
     /// Joint `j`'s load at stage point `idx` for scales `s` (N·m).
@@ -369,14 +399,12 @@ impl LoadDisturbanceModel {
                 let w = if s == 0 { 0.5 } else { 1.0 };
                 gram(&mut out, &x, &v, w);
                 loads[0] = [0.0; 3];
-                for a in 1..na {
-                    let i = a - 1;
+                for (i, l) in loads[1..].iter_mut().enumerate() {
                     let bij = |p: usize| self.basis[(p * n + j) * n + i];
-                    loads[a] = [bij(idx), bij(idx + 1), bij(idx + 2)];
+                    *l = [bij(idx), bij(idx + 1), bij(idx + 2)];
                 }
-                for a in 0..na {
-                    let l = loads[a];
-                    x[a] = map.apply(x[a], v[a], l[0], l[1], l[2]);
+                for ((xa, va), l) in x.iter_mut().zip(&v).zip(&loads) {
+                    *xa = map.apply(*xa, *va, l[0], l[1], l[2]);
                 }
             }
             gram(&mut out, &x, &v, 0.5);
@@ -387,9 +415,9 @@ impl LoadDisturbanceModel {
                 return None;
             }
         }
-        for a in 0..na {
+        for (a, xa) in x.iter().enumerate() {
             let reference = if a == 0 { self.theta[j][steps] } else { 0.0 };
-            let e = reference - x[a][2] / gb;
+            let e = reference - xa[2] / gb;
             out.e[steps * na + a] = e;
             out.emax[a] = out.emax[a].max(e.abs());
         }
@@ -499,6 +527,9 @@ impl LoadDisturbanceModel {
                 simulated = simulated.min(run.simulated_s);
             }
             results.push(run.result);
+        }
+        if divergence.is_none() {
+            divergence = self.instability();
         }
         if let Some(t) = tr.as_mut() {
             // Trim every column to the common simulated length.
@@ -634,7 +665,7 @@ impl LoadDisturbanceModel {
                 }
             }
         }
-        if diverged {
+        if diverged || self.instability().is_some() {
             out.status = SimStatus::Diverged;
             out.total_energy_j = None;
         } else {

@@ -27,7 +27,7 @@ pub use pid::{DiscretePid, PidGains, PidStep};
 pub use power::{EnergyAccumulator, EnergyParts, Regeneration};
 pub use sim::{
     ActuatorResult, Divergence, DriveSpec, Feedforward, Grid, Mode, Rk4Map, SimOutcome,
-    SimSettings, SimStatus, Trace, simulate_coupled, simulate_reference,
+    SimSettings, SimStatus, Trace, loop_spectral_radius, simulate_coupled, simulate_reference,
 };
 
 /// A motor, gearbox, controller or simulation parameter is not usable.

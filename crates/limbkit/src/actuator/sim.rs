@@ -230,7 +230,7 @@ impl Grid {
         settings.validate()?;
         let span = trajectory.end() - trajectory.start();
         let n = (span / settings.sample_time_s).round();
-        if !(n >= 1.0 && n <= 1e7)
+        if !(1.0..=1e7).contains(&n)
             || (n * settings.sample_time_s - span).abs() > 1e-9 * span.max(1.0)
         {
             return Err(param(
@@ -383,6 +383,56 @@ impl Rk4Map {
     }
 }
 
+/// A loop whose spectral radius exceeds this is unstable (1 + 1e-9: an integrator without
+/// integral gain, radius 1, is marginal, not unstable).
+pub const STABLE_RADIUS: f64 = 1.0 + 1e-9;
+
+/// Spectral radius of the unclamped discrete closed loop of one load-disturbance joint: the
+/// map of one control period on `(i, ω_m, θ_m, S, e₋, D₋)` (motor state, integrator sum,
+/// previous error, previous filtered derivative) with zero reference and load. Below 1 the
+/// loop is stable (its responses decay by this factor per sample); above 1 it is unstable,
+/// whatever the voltage clamp then makes of it (a limit cycle or a run-away). Independent of
+/// the link masses, since the load enters as a disturbance.
+pub fn loop_spectral_radius(drive: &DriveSpec, settings: &SimSettings) -> f64 {
+    let ts = settings.sample_time_s;
+    let map = Rk4Map::new(drive, ts / settings.substeps as f64);
+    let g = &drive.gains;
+    let gb = drive.gearbox.ratio;
+    let tf = settings.derivative_filter_s.unwrap_or(0.0);
+    let period = |z: [f64; 6]| -> [f64; 6] {
+        let e = -z[2] / gb;
+        let de = g.kd_v_s_per_rad * (e - z[4]);
+        let d = if tf > 0.0 {
+            (tf * z[5] + de) / (tf + ts)
+        } else {
+            de / ts
+        };
+        let sum = z[3] + e;
+        let v = g.kp_v_per_rad * e + g.ki_v_per_rad_s * ts * sum + d;
+        let mut x = [z[0], z[1], z[2]];
+        for _ in 0..settings.substeps {
+            x = map.apply(x, v, 0.0, 0.0, 0.0);
+        }
+        [x[0], x[1], x[2], sum, e, d]
+    };
+    let mut a = nalgebra::Matrix6::<f64>::zeros();
+    for c in 0..6 {
+        let mut z = [0.0; 6];
+        z[c] = 1.0;
+        let col = period(z);
+        for (r, v) in col.iter().enumerate() {
+            a[(r, c)] = *v;
+        }
+    }
+    if a.iter().any(|v| !v.is_finite()) {
+        return f64::INFINITY;
+    }
+    a.complex_eigenvalues()
+        .iter()
+        .map(|l| l.norm())
+        .fold(0.0, f64::max)
+}
+
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -411,7 +461,7 @@ impl SimStatus {
 pub struct Divergence {
     /// 0-based joint.
     pub joint: usize,
-    /// Time (s).
+    /// Time the run stopped (s); the cycle start for a loop unstable from the outset.
     pub t_s: f64,
     /// What happened.
     pub reason: String,
@@ -1007,9 +1057,7 @@ pub fn simulate_coupled(
         if !spd_solve(&mut mcopy[..n * n], n, &mut rhs[..n]) {
             return None;
         }
-        for j in 0..n {
-            d.qd[j] = rhs[j];
-        }
+        d.qd[..n].copy_from_slice(&rhs[..n]);
         // Rigid-body joint load M q̈ + C q̇ + G (rotor excluded).
         for j in 0..n {
             let dr = &drives[j];

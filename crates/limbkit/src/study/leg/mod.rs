@@ -466,7 +466,7 @@ impl LegStudy {
         }
         for i in 0..n {
             let m = chain.link_inertial(i).map_or(0.0, |l| l.mass);
-            if !(m > 0.0) {
+            if m.is_nan() || m <= 0.0 {
                 return Err(invalid(
                     &format!("model link {}", i + 1),
                     format!("{m} kg"),
@@ -688,14 +688,18 @@ impl LegStudy {
                 &format!("need one torque per joint ({n})"),
             ));
         }
-        if let Some(i) = o.torque_limit.iter().position(|t| !(t.si() > 0.0)) {
+        if let Some(i) = o
+            .torque_limit
+            .iter()
+            .position(|t| t.si().is_nan() || t.si() <= 0.0)
+        {
             return Err(invalid(
                 &format!("optimize.torque_limit[{i}]"),
                 o.torque_limit[i],
                 "must be positive",
             ));
         }
-        if !(o.deflection_limit.si() > 0.0) {
+        if o.deflection_limit.si().is_nan() || o.deflection_limit.si() <= 0.0 {
             return Err(invalid(
                 "optimize.deflection_limit",
                 o.deflection_limit,

@@ -168,8 +168,8 @@ impl<'a> LegProblem<'a> {
             let inv = [1.0 / k[0], 1.0 / k[1], 1.0 / k[2]];
             let mut m = 0.0_f64;
             for uk in &u {
-                for a in 0..3 {
-                    let d = uk[0][a] * inv[0] + uk[1][a] * inv[1] + uk[2][a] * inv[2];
+                for ((a, b), c) in uk[0].iter().zip(&uk[1]).zip(&uk[2]) {
+                    let d = a * inv[0] + b * inv[1] + c * inv[2];
                     m = m.max(d.abs());
                 }
             }

@@ -22,6 +22,9 @@ fn thin(v: &[f64], k: usize) -> Vec<f64> {
     v.iter().copied().step_by(k.max(1)).collect()
 }
 
+/// Picks one traced quantity (and optionally a second, dashed) from a trace.
+type Pick<'a> = &'a dyn Fn(&crate::actuator::Trace) -> (&Vec<Vec<f64>>, Option<&Vec<Vec<f64>>>);
+
 impl LegSimulation {
     /// One row per actuator.
     pub fn table(&self) -> Table {
@@ -127,7 +130,7 @@ impl LegSimulation {
         what: &str,
         unit: &str,
         scale: f64,
-        pick: &dyn Fn(&crate::actuator::Trace) -> (&Vec<Vec<f64>>, Option<&Vec<Vec<f64>>>),
+        pick: Pick<'_>,
         second: &str,
     ) -> Option<Stack> {
         let tr = self.outcome.trace.as_ref()?;

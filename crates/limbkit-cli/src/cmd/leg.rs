@@ -1,0 +1,223 @@
+//! `limbkit leg simulate|optimize`: the seed-001 leg energy study.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use clap::{Args, Subcommand, ValueEnum};
+use limbkit::actuator::Mode;
+use limbkit::optimize::Control;
+use limbkit::study::leg::{self, Design, LegCase, LegStudy};
+
+use crate::cli::{Bar, CliError, Format, OutputArgs, print_table, study_source};
+
+/// Arguments of `limbkit leg`.
+#[derive(Debug, Args)]
+pub(crate) struct LegArgs {
+    #[command(subcommand)]
+    pub command: LegCommand,
+}
+
+/// The `leg` subcommands.
+#[derive(Debug, Subcommand)]
+pub(crate) enum LegCommand {
+    /// Simulate one design over a gait cycle: energy per actuator (resistive, inductive, EMF),
+    /// power, current, voltage, torque, tracking error, battery life (seed 001 Figs 8, 10, 11).
+    Simulate(SimulateArgs),
+    /// Choose the infill that minimises the energy per cycle: exhaustive oracle and PSO
+    /// repeats, Table 6/7-like rows (seed 001 Sections 6-8).
+    Optimize(LegOptimizeArgs),
+}
+
+/// Simulation modes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub(crate) enum ModeArg {
+    /// Desired-trajectory joint torques as a disturbance on independent motors (the paper).
+    LoadDisturbance,
+    /// Motors and links integrated together.
+    Coupled,
+}
+
+/// Arguments of `limbkit leg simulate`.
+#[derive(Debug, Args)]
+pub(crate) struct SimulateArgs {
+    /// Study file (TOML). Without it, the built-in paper case runs.
+    pub study: Option<PathBuf>,
+    /// Print the built-in study file (a starting point for your own) and exit.
+    #[arg(long)]
+    pub print_default: bool,
+    /// Simulation mode [default: the study's, load-disturbance].
+    #[arg(long, value_enum)]
+    pub mode: Option<ModeArg>,
+    /// The design: link-1 and links-2-3 infill (%), e.g. 60,60 [default: the study's].
+    #[arg(long, value_name = "A,B")]
+    pub infill: Option<String>,
+    /// Motor preset: ege_kucuk_2023 (La read as 0.121 mH) or ege_kucuk_2023_printed
+    /// (Table 5 as printed, La = 0.121 H) [default: the study's].
+    #[arg(long, value_name = "PRESET")]
+    pub motor: Option<String>,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// Arguments of `limbkit leg optimize`.
+#[derive(Debug, Args)]
+pub(crate) struct LegOptimizeArgs {
+    /// Study file (TOML). Without it, the built-in paper case runs.
+    pub study: Option<PathBuf>,
+    /// Print the built-in study file and exit.
+    #[arg(long)]
+    pub print_default: bool,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
+/// Raised by Ctrl-C; the PSO stops between generations and reports the best so far.
+static CANCEL: AtomicBool = AtomicBool::new(false);
+
+pub(crate) fn run(args: &LegArgs, quiet: bool) -> Result<(), CliError> {
+    match &args.command {
+        LegCommand::Simulate(a) => simulate(a),
+        LegCommand::Optimize(a) => optimize(a, quiet),
+    }
+}
+
+/// Reads the study and the files it names (relative to the study file).
+fn prepare(
+    path: Option<&Path>,
+    motor: Option<&str>,
+) -> Result<(limbkit::study::StudySource, LegStudy, LegCase), CliError> {
+    let src = study_source(path, "leg", leg::DEFAULT_STUDY)?;
+    let mut study = leg::load(&src)?;
+    if let Some(m) = motor {
+        study.motor.preset = m.to_string();
+    }
+    let base = path
+        .and_then(Path::parent)
+        .map(Path::to_path_buf)
+        .unwrap_or_default();
+    let mut files = BTreeMap::new();
+    for f in study.files() {
+        let p = base.join(&f);
+        let text = std::fs::read_to_string(&p).map_err(|e| {
+            CliError::Input(format!(
+                "cannot read {} (named in the study as '{f}'): {e}",
+                p.display()
+            ))
+        })?;
+        files.insert(f, text);
+    }
+    let case = study.prepare(&files)?;
+    Ok((src, study, case))
+}
+
+fn parse_infill(s: &str) -> Result<[f64; 2], CliError> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    let bad = || {
+        CliError::Input(format!(
+            "--infill {s}: expected two infill densities in %, link 1 and links 2-3, e.g. 60,60"
+        ))
+    };
+    if parts.len() != 2 {
+        return Err(bad());
+    }
+    let mut out = [0.0; 2];
+    for (o, p) in out.iter_mut().zip(&parts) {
+        *o = p
+            .trim_end_matches('%')
+            .trim()
+            .parse::<f64>()
+            .map_err(|_| bad())?;
+        if !o.is_finite() {
+            return Err(bad());
+        }
+    }
+    Ok(out)
+}
+
+fn simulate(a: &SimulateArgs) -> Result<(), CliError> {
+    if a.print_default {
+        print!("{}", leg::DEFAULT_STUDY);
+        return Ok(());
+    }
+    let design_infill = a.infill.as_deref().map(parse_infill).transpose()?;
+    let (src, _study, case) = prepare(a.study.as_deref(), a.motor.as_deref())?;
+    let design = Design {
+        infill_pct: design_infill.unwrap_or(case.design.infill_pct),
+        pattern: case.design.pattern.clone(),
+    };
+    case.masses_of(&design)?;
+    let mode = match a.mode {
+        Some(ModeArg::LoadDisturbance) => Mode::LoadDisturbance,
+        Some(ModeArg::Coupled) => Mode::Coupled,
+        None => case.mode,
+    };
+    a.output.precheck()?;
+    let sim = case.simulate(&design, mode, a.output.out.is_some())?;
+    if a.output.out.is_some() {
+        a.output.write(&sim.outputs(&case, &src)?)?;
+    }
+    match a.output.format {
+        Format::Json => a.output.print_json(&sim)?,
+        Format::Table => {
+            println!("{}", sim.headline());
+            if let Some(d) = &sim.outcome.divergence {
+                println!(
+                    "DIVERGED at t = {:.4} s, joint {}: {}",
+                    d.t_s,
+                    d.joint + 1,
+                    d.reason
+                );
+            }
+            print_table(&sim.table());
+        }
+    }
+    Ok(())
+}
+
+fn optimize(a: &LegOptimizeArgs, quiet: bool) -> Result<(), CliError> {
+    if a.print_default {
+        print!("{}", leg::DEFAULT_STUDY);
+        return Ok(());
+    }
+    let t0 = std::time::Instant::now();
+    let (src, _study, case) = prepare(a.study.as_deref(), None)?;
+    a.output.precheck()?;
+    if ctrlc::set_handler(|| CANCEL.store(true, Ordering::Relaxed)).is_err() && !quiet {
+        eprintln!("warning: cannot install the Ctrl-C handler; Ctrl-C will abort without results");
+    }
+    let bar = Bar::new(quiet);
+    let control = Control {
+        cancel: Some(&CANCEL),
+        progress: &bar,
+    };
+    let out = case.optimize(control)?;
+    let computed = t0.elapsed();
+    if a.output.out.is_some() {
+        a.output.write(&out.outputs(&case, &src)?)?;
+    }
+    if CANCEL.load(Ordering::Relaxed) {
+        eprintln!("cancelled: reporting the best so far of the PSO runs made");
+    }
+    match a.output.format {
+        Format::Json => a.output.print_json(&out)?,
+        Format::Table => {
+            println!("{}", out.headline());
+            println!("{}", out.binding_note());
+            print_table(&out.repeats_table());
+            println!("Table 6 (limbkit's model): average power per actuator");
+            print_table(&out.table6());
+            println!("Table 7 (limbkit's model): battery life");
+            print_table(&out.table7());
+        }
+    }
+    if !quiet && a.output.format == Format::Table {
+        eprintln!(
+            "leg optimize: {:.3} s wall (study, model precompute, {} designs, {} PSO repeats, Table 6 simulations)",
+            computed.as_secs_f64(),
+            out.details.n_designs,
+            out.pso.repeats.len()
+        );
+    }
+    Ok(())
+}

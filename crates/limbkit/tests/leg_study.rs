@@ -1,0 +1,274 @@
+//! The leg study end to end: the infill optimisation against independent checks (RNEA along
+//! the trajectory, monotonicity of energy in mass, battery arithmetic), the gait-derived
+//! trajectory, and study-file errors.
+
+use limbkit::actuator::{Mode, SimStatus};
+use limbkit::chain::Chain;
+use limbkit::optimize::Control;
+use limbkit::study::StudySource;
+use limbkit::study::leg::{self, Design, LegCase};
+use limbkit::trajectory::{LimitKind, Trajectory};
+
+fn case_from(text: &str) -> Result<LegCase, limbkit::Error> {
+    let src = StudySource::new("test.toml", text);
+    leg::load(&src)?.prepare(&Default::default())
+}
+
+fn default_case() -> LegCase {
+    case_from(leg::DEFAULT_STUDY).unwrap()
+}
+
+/// Largest |τ_j| along the seed-001 cycle (1 ms grid) for the given link masses, by the
+/// chain's RNEA on a mass-scaled copy (independent of the study's torque basis).
+fn max_torques(m1: f64, m3: f64) -> [f64; 3] {
+    let c = Chain::builtin("prosthesis3")
+        .unwrap()
+        .with_mass_scale(&[m1 / 2.91, m3 / 1.08, m3 / 1.08])
+        .unwrap();
+    let mut s = Trajectory::seed001_table2().sample(1e-3).unwrap();
+    c.torques_along(&mut s).unwrap();
+    [0, 1, 2].map(|j| s.max_abs(j, LimitKind::Effort))
+}
+
+#[test]
+fn the_optimum_is_the_lightest_feasible_design_and_pso_finds_it() {
+    let case = default_case();
+    let o = case.optimize(Control::default()).unwrap();
+    // Table 3 grid: 50 %/50 % is 2871 g / 1041 g, the lightest design.
+    assert_eq!(o.exhaustive.best.infill_pct, [50.0, 50.0]);
+    assert!(o.exhaustive.best.feasible);
+    // Independently: joint 1 needs at most 7.5 N·m at 50/50 but more at 52/52 (RNEA).
+    let t50 = max_torques(2.871, 1.041);
+    let t52 = max_torques(2.880, 1.050);
+    assert!(t50[0] < 7.5 && t52[0] > 7.5, "{t50:?} {t52:?}");
+    let d50 = &o.details.designs[0];
+    assert_eq!(d50.design.infill_pct, [50.0, 50.0]);
+    for (got, want) in d50.max_torque_nm.iter().zip(&t50) {
+        assert!((got - want).abs() < 1e-9 * want.max(1.0));
+    }
+    // Energy rises with every link mass (grid masses increase with infill).
+    let designs = &o.details.designs;
+    for a in designs {
+        for b in designs {
+            if a.masses_kg[0] <= b.masses_kg[0]
+                && a.masses_kg[1] <= b.masses_kg[1]
+                && a.masses_kg != b.masses_kg
+            {
+                assert!(a.energy_j.unwrap() < b.energy_j.unwrap());
+            }
+        }
+    }
+    // PSO: most repeats find the oracle's optimum; none beats it.
+    assert_eq!(o.pso.repeats.len(), 10);
+    assert!(
+        o.pso.found_true_optimum >= 6,
+        "{}",
+        o.pso.found_true_optimum
+    );
+    for r in &o.pso.repeats {
+        if r.feasible {
+            assert!(r.energy_j.unwrap() >= o.exhaustive.best.energy_j.unwrap());
+        }
+    }
+    assert_eq!(
+        o.pso.found_true_optimum,
+        o.pso
+            .repeats
+            .iter()
+            .filter(|r| r.found_true_optimum)
+            .count()
+    );
+    // Table 6: lightest, heaviest, optimum; Table 7 = 118.4 Wh / P and 2 steps per 2.52 s.
+    assert_eq!(o.table6[0].infill_pct, [50.0, 50.0]);
+    assert_eq!(o.table6[1].infill_pct, [100.0, 100.0]);
+    let p = o.table6[2].total_avg_power_w.unwrap();
+    let s: f64 = o.table6[2].actuator_avg_power_w.iter().sum();
+    assert!((p - s).abs() < 1e-9 * p);
+    assert!((o.table7[2].battery_life_h - 118.4 / p).abs() < 1e-9);
+    assert!((o.table7[2].steps - 118.4 / p * 3600.0 / 2.52 * 2.0).abs() < 1e-6);
+    assert!(o.table6[1].total_avg_power_w.unwrap() > p);
+    // The average power equals the optimum's energy over the cycle.
+    assert!((p * 2.52 - o.exhaustive.best.energy_j.unwrap()).abs() < 1e-9 * p);
+    let json = serde_json::to_value(&o).unwrap();
+    for k in ["pso", "exhaustive", "table6", "table7"] {
+        assert!(json.get(k).is_some(), "{k}");
+    }
+    assert!(json["exhaustive"]["n_feasible"].as_u64().unwrap() >= 1);
+    let files = o
+        .outputs(&case, &StudySource::builtin("leg", leg::DEFAULT_STUDY))
+        .unwrap();
+    for f in [
+        "summary.json",
+        "designs.csv",
+        "convergence.png",
+        "energy_landscape.png",
+        "optimum/power.png",
+        "report.html",
+    ] {
+        assert!(files.get(f).is_some(), "{f}");
+    }
+}
+
+#[test]
+fn simulate_json_has_the_documented_fields() {
+    let case = default_case();
+    let s = case
+        .simulate(&case.design, Mode::LoadDisturbance, false)
+        .unwrap();
+    let v = serde_json::to_value(&s).unwrap();
+    let keys = |v: &serde_json::Value| {
+        let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
+        k.sort();
+        k
+    };
+    let sorted = |a: &[&str]| {
+        let mut k: Vec<String> = a.iter().map(|s| s.to_string()).collect();
+        k.sort();
+        k
+    };
+    assert_eq!(
+        keys(&v),
+        sorted(&[
+            "design",
+            "mode",
+            "status",
+            "actuators",
+            "total_energy_j",
+            "total_avg_power_w",
+            "battery"
+        ])
+    );
+    assert_eq!(keys(&v["design"]), sorted(&["infill_pct", "masses_kg"]));
+    assert_eq!(keys(&v["battery"]), sorted(&["hours", "steps"]));
+    assert_eq!(v["mode"], "load-disturbance");
+    assert_eq!(v["status"], "ok");
+    assert_eq!(v["design"]["masses_kg"][0], 2.91);
+    assert_eq!(
+        keys(&v["actuators"][0]),
+        sorted(&[
+            "joint",
+            "energy_j",
+            "energy_resistive_j",
+            "energy_inductive_j",
+            "energy_emf_j",
+            "avg_power_w",
+            "peak_power_w",
+            "max_current_a",
+            "max_voltage_v",
+            "max_torque_nm",
+            "max_tracking_error_rad"
+        ])
+    );
+    // Battery: 118.4 Wh at the average power.
+    let p = s.total_avg_power_w.unwrap();
+    assert!((v["battery"]["hours"].as_f64().unwrap() - 118.4 / p).abs() < 1e-9);
+}
+
+#[test]
+fn gait_derived_trajectory() {
+    let text = leg::DEFAULT_STUDY.replace(
+        "kind = \"seed001\"\ncycle_time = \"2.52 s\"",
+        "kind = \"gait\"\ngroup = \"Free\"\ncycle_time = \"1.1 s\"",
+    );
+    let text = text
+        .replace("theta_min = [\"0 rad\", \"-0.32 rad\", \"0 rad\"]\n", "")
+        .replace(
+            "theta_max = [\"0.58 rad\", \"0.15 rad\", \"0.18 rad\"]\n",
+            "",
+        );
+    let case = case_from(&text).unwrap();
+    assert!((case.trajectory.end() - case.trajectory.start() - 1.1).abs() < 1e-12);
+    let s = case.trajectory.sample(1e-3).unwrap();
+    // Schwartz 2008 free walking: the knee swings to ~60° (ERRATA: real walking).
+    let kmax = s.max_abs(0, LimitKind::Position).to_degrees();
+    assert!((55.0..70.0).contains(&kmax), "{kmax}");
+    // Real walking asks far more of joint 1 than the seed-001 cycle: its rigid-body torque
+    // peak (RNEA along the gait trajectory) exceeds the stall torque of the drive at the
+    // joint, gb·Km·Va/Ra = 15 × 0.0293 × 24/0.346 = 30.5 N·m, so the 24 V drive cannot track.
+    let mut s = case.trajectory.sample(1e-3).unwrap();
+    case.chain.torques_along(&mut s).unwrap();
+    let peak = s.max_abs(0, LimitKind::Effort);
+    let d = &case.drives[0];
+    let stall = d.gearbox.ratio * d.motor.torque_constant_n_m_per_a * d.motor.stall_current_a();
+    assert!(peak > stall, "{peak} N m vs stall {stall} N m");
+    let sim = case
+        .simulate(&case.design, Mode::LoadDisturbance, false)
+        .unwrap();
+    assert_ne!(sim.status, SimStatus::Ok);
+    assert!(sim.actuators[0].max_voltage_v == 24.0);
+    // The gait trajectory leaves Table 2's joint limits: no design is feasible.
+    let o = case.optimize(Control::default()).unwrap();
+    assert_eq!(o.exhaustive.n_feasible, 0);
+}
+
+#[test]
+fn bad_study_files_are_input_errors_naming_the_field() {
+    let err = |from: &str, to: &str| {
+        assert!(leg::DEFAULT_STUDY.contains(from), "{from}");
+        case_from(&leg::DEFAULT_STUDY.replace(from, to)).unwrap_err()
+    };
+    let e = err(
+        "preset = \"ege_kucuk_2023\"",
+        "preset = \"ege_kucuk_2023\"\nbrush_drop = \"1 V\"",
+    );
+    assert!(
+        e.is_input_error() && e.to_string().contains("brush_drop"),
+        "{e}"
+    );
+    assert!(e.to_string().starts_with("test.toml:"), "{e}");
+    let e = err(
+        "preset = \"ege_kucuk_2023\"",
+        "preset = \"ege_kucuk_2023\"\nresistance = \"-0.3 ohm\"",
+    );
+    assert!(
+        e.is_input_error() && e.to_string().contains("motor.resistance"),
+        "{e}"
+    );
+    let e = err("preset = \"ege_kucuk_2023\"", "preset = \"maxon_ec45\"");
+    assert!(
+        e.is_input_error() && e.to_string().contains("maxon_ec45"),
+        "{e}"
+    );
+    let e = err("kind = \"seed001\"", "kind = \"sine\"");
+    assert!(e.to_string().contains("trajectory.kind"), "{e}");
+    let e = err("infill = [60, 60]", "infill = [61, 60]");
+    assert!(e.is_input_error() && e.to_string().contains("61"), "{e}");
+    let e = err("pattern = \"grid\"", "pattern = \"gyroid\"");
+    assert!(e.to_string().contains("gyroid"), "{e}");
+    let e = err("kd = 1.5", "kd = -1.5");
+    assert!(e.is_input_error() && e.to_string().contains("kd"), "{e}");
+    let e = err("substeps = 10", "substeps = 0");
+    assert!(e.to_string().contains("substeps"), "{e}");
+    let e = err("repeats = 10", "repeats = 0");
+    assert!(e.to_string().contains("repeats"), "{e}");
+    let e = err(
+        "torque_limit = [\"7.5 N m\", \"7.5 N m\", \"5.4 N m\"]",
+        "torque_limit = [\"7.5 N m\"]",
+    );
+    assert!(e.to_string().contains("torque_limit"), "{e}");
+    let e = err("sample_time = \"1 ms\"", "sample_time = \"0.77 ms\"");
+    assert!(e.to_string().contains("sample_time"), "{e}");
+}
+
+#[test]
+fn unstable_gains_report_diverged_not_an_error() {
+    let text = leg::DEFAULT_STUDY
+        .replace("kp = 400 ", "kp = 50000 ")
+        .replace("ki = 1e5 ", "ki = 1e7 ")
+        .replace("kd = 1.5 ", "kd = 0 ");
+    let case = case_from(&text).unwrap();
+    let sim = case
+        .simulate(
+            &Design {
+                infill_pct: [60.0, 60.0],
+                pattern: "grid".into(),
+            },
+            Mode::LoadDisturbance,
+            false,
+        )
+        .unwrap();
+    assert_eq!(sim.status, SimStatus::Diverged);
+    assert!(sim.total_energy_j.is_none() && sim.battery.is_none());
+    let json = serde_json::to_string(&sim).unwrap();
+    assert!(json.contains("\"status\":\"diverged\"") && !json.contains("NaN"));
+}
