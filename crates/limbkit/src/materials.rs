@@ -238,7 +238,8 @@ fn fmt_rows(v: impl Iterator<Item = f64>) -> String {
     }
 }
 
-/// Which link and pattern a mass column holds, and its unit factor to kg.
+/// Which link and pattern a mass column holds, and how many of its unit make a kg (values
+/// are divided by it, so 2871 g becomes exactly the `f64` nearest 2.871 kg).
 fn mass_column(name: &str) -> Option<(usize, String, f64)> {
     let lower = name.to_ascii_lowercase();
     let (link, rest) = if let Some(r) = lower.strip_prefix("m1_") {
@@ -251,7 +252,7 @@ fn mass_column(name: &str) -> Option<(usize, String, f64)> {
     let (pattern, factor) = if let Some(p) = rest.strip_suffix("_kg") {
         (p, 1.0)
     } else if let Some(p) = rest.strip_suffix("_g") {
-        (p, 1e-3)
+        (p, 1e3)
     } else {
         return None;
     };
@@ -285,7 +286,7 @@ impl InfillMassTable {
             ));
         }
         let mut patterns: Vec<String> = Vec::new();
-        // Per column after the first: (link 0/1, pattern index, factor to kg).
+        // Per column after the first: (link 0/1, pattern index, unit per kg).
         let mut cols = Vec::with_capacity(raw.header.len() - 1);
         for name in &raw.header[1..] {
             let (link, pattern, factor) = mass_column(name).ok_or_else(|| {
@@ -336,9 +337,9 @@ impl InfillMassTable {
             for (k, &(link, p, factor)) in cols.iter().enumerate() {
                 let v = number(source_name, *line, &raw.header[k + 1], &cells[k + 1], true)?;
                 if link == 0 {
-                    row.m1_kg[p] = v * factor;
+                    row.m1_kg[p] = v / factor;
                 } else {
-                    row.m3_kg[p] = v * factor;
+                    row.m3_kg[p] = v / factor;
                 }
             }
             rows.push(row);

@@ -288,12 +288,27 @@ impl LoadDisturbanceModel {
         scale: &[f64],
         reference: &JointReference<'_>,
         trace: Option<JointTrace<'_>>,
+        full: bool,
+    ) -> Result<super::sim::JointRun, ActuatorError> {
+        if full {
+            self.run_stepped_as::<true>(j, scale, reference, trace)
+        } else {
+            self.run_stepped_as::<false>(j, scale, reference, trace)
+        }
+    }
+
+    fn run_stepped_as<const FULL: bool>(
+        &self,
+        j: usize,
+        scale: &[f64],
+        reference: &JointReference<'_>,
+        trace: Option<JointTrace<'_>>,
     ) -> Result<super::sim::JointRun, ActuatorError> {
         let args = (&self.drives[j], &self.maps[j], &self.grid, &self.settings);
         if self.n == 3 {
             let (s0, s1, s2) = (scale[0], scale[1], scale[2]);
             let basis = &self.basis;
-            run_joint(
+            run_joint::<FULL>(
                 j,
                 args.0,
                 args.1,
@@ -308,7 +323,7 @@ impl LoadDisturbanceModel {
                 trace,
             )
         } else {
-            run_joint(
+            run_joint::<FULL>(
                 j,
                 args.0,
                 args.1,
@@ -498,7 +513,7 @@ impl LoadDisturbanceModel {
                     power: p,
                     torque: t,
                 });
-                self.run_stepped(j, scale, &reference, jt)?
+                self.run_stepped(j, scale, &reference, jt, true)?
             };
             if let Some(t) = tr.as_mut() {
                 let [a, e, v, i, p, tq] = cols;
@@ -589,6 +604,24 @@ impl LoadDisturbanceModel {
         scale: &[f64],
         tracking: bool,
     ) -> Result<DesignEnergy, ActuatorError> {
+        self.evaluate_inner(scale, tracking, false)
+    }
+
+    /// As [`LoadDisturbanceModel::evaluate`] with every joint through the stepped engine
+    /// (energies and tracking errors only; no superposition). Allocates nothing.
+    ///
+    /// # Errors
+    /// [`ActuatorError::Parameter`] for a wrong number of scales or a negative one.
+    pub fn evaluate_stepped(&self, scale: &[f64]) -> Result<DesignEnergy, ActuatorError> {
+        self.evaluate_inner(scale, true, true)
+    }
+
+    fn evaluate_inner(
+        &self,
+        scale: &[f64],
+        tracking: bool,
+        force_stepped: bool,
+    ) -> Result<DesignEnergy, ActuatorError> {
         self.check_scale(scale)?;
         let n = self.n;
         let na = n + 1;
@@ -614,6 +647,9 @@ impl LoadDisturbanceModel {
             let d = &self.drives[j];
             let vlim = d.motor.supply_voltage_v * (1.0 - MARGIN);
             let linear = self.sup[j].as_ref().filter(|sp| {
+                if force_stepped {
+                    return false;
+                }
                 let bound: f64 = (0..na).map(|a| st[a].abs() * sp.umax[a]).sum();
                 bound <= vlim
                     || (0..self.grid.steps).all(|k| {
@@ -709,6 +745,7 @@ impl LoadDisturbanceModel {
                 feedforward,
             },
             None,
+            false,
         )?;
         let ActuatorResult {
             energy:

@@ -25,12 +25,14 @@
 //!   `La Jm s⁴ + Ra Jm s³ + Km (Kb + Kd') s² + Km Kp' s + Km Ki'` (gains per motor radian), has
 //!   its two leading coefficients fixed by the motor, so the poles of any PID sum to
 //!   `−Ra/La = −2.86 s⁻¹` whatever the gains: at least one of the four has a real part of
-//!   −0.71 s⁻¹ or slower (a time constant of 1.4 s or more, against a 2.52 s cycle); and from rest with `i = 0` the current
-//!   can rise at most at `Va/La = 24/0.121 ≈ 198 A/s`, while the load at the start of the
-//!   seed-001 cycle needs several amperes within milliseconds, so joints 1–2 sag by ~0.03 rad.
-//!   [`DcMotor::ege_kucuk_2023`] therefore reads La as 0.121 mH (and says so in its name and
-//!   in reports); [`DcMotor::ege_kucuk_2023_printed`] keeps 0.121 H, and the leg study shows it
-//!   failing.
+//!   −0.71 s⁻¹ or slower (a time constant of 1.4 s or more, against a 2.52 s cycle); and from
+//!   rest with `i = 0` the current can rise at most at `Va/La = 24/0.121 ≈ 198 A/s`, while
+//!   the load at the start of the seed-001 cycle needs several amperes within milliseconds.
+//!   In limbkit's load-disturbance simulation (`tests/leg.rs`) the default gains make that
+//!   loop unstable (discrete spectral radius 1.08 per sample), and every stable gain set of a
+//!   grid leaves joints 1–2 more than 0.5 rad off the trajectory, against the paper's
+//!   ~5e-3 rad. [`DcMotor::ege_kucuk_2023`] therefore reads La as 0.121 mH (and says so in
+//!   its name and in reports); [`DcMotor::ege_kucuk_2023_printed`] keeps 0.121 H.
 
 use serde::Serialize;
 

@@ -27,8 +27,10 @@
 //!
 //! started at `q(0) = θ_d(0)`, `q̇(0) = 0`, `i(0) = 0`. Joint 1 of the prosthesis carries a link
 //! inertia ~260× the reflected rotor inertia, so gains tuned for the load-disturbance loop
-//! (where the plant is the rotor alone) make this loop unstable; give per-joint gains (the leg
-//! study scales them by the inertia ratio).
+//! (where the plant is the rotor alone) do not control this one; give per-joint gains (the leg
+//! study scales each joint's gains by a factor, 0.5 by default, times the ratio of
+//! `M_jj + gb² Jm` to `gb² Jm`, which keeps each joint's closed loop close to the
+//! load-disturbance one; the agreement of the two modes' cycle energies is tested).
 //!
 //! ## Discretisation
 //! The controller ([`super::pid`]) runs every `Ts` and its voltage is held over the period
@@ -43,10 +45,14 @@
 //! ## Outcomes
 //! A run ends [`SimStatus::Ok`], [`SimStatus::PoorTracking`] (the largest tracking error
 //! exceeds the tolerance, 5e-3 rad by default, the level of the paper's Fig. 8) or
-//! [`SimStatus::Diverged`] (a state became non-finite, the tracking error passed the divergence
-//! limit, 1 rad by default, or the mass matrix became singular): then the run stops, the
-//! per-actuator figures cover the simulated part only and the cycle totals are `None`. No
-//! output is ever NaN.
+//! [`SimStatus::Diverged`]: a state became non-finite, the tracking error passed the divergence
+//! limit (1 rad by default) or the mass matrix became singular, and the run stopped there; or,
+//! in the precomputed load-disturbance model ([`super::disturbance`]), a joint's unclamped
+//! PID–motor loop is unstable ([`loop_spectral_radius`] > 1), which the voltage clamp may
+//! turn into a bounded oscillation but never into tracking. The per-actuator figures then
+//! cover the simulated part only and the cycle totals are `None`. No output is ever NaN.
+//! The plain reference [`simulate_reference`] has no stability check: it is the literal
+//! scheme, for tests.
 
 use serde::{Deserialize, Serialize};
 
@@ -632,9 +638,10 @@ pub(crate) struct JointTrace<'a> {
 
 /// The stepped load-disturbance engine for one joint: PID every period, the RK4 map for every
 /// substep, the joint load `load(idx)` (N·m) at stage point `idx` (0..=2Nm). Allocates nothing
-/// unless tracing.
+/// unless tracing. With `FULL = false` the diagnostics that the energies do not need (peak
+/// power, largest current and torque, load work) are skipped and reported as 0.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn run_joint(
+pub(crate) fn run_joint<const FULL: bool>(
     joint: usize,
     drive: &DriveSpec,
     map: &Rk4Map,
@@ -694,27 +701,33 @@ pub(crate) fn run_joint(
         let mut xn = x;
         let mut tau0 = load(base);
         // The period's first point (trapezoid weight ½).
-        if v * xn[0] > peak_p {
-            peak_p = v * xn[0];
+        if FULL {
+            peak_p = peak_p.max(v * xn[0]);
+            s_load += 0.5 * tau0 * xn[1];
         }
         acc.point(0.5, xn[0], xn[1], v);
-        s_load += 0.5 * tau0 * xn[1];
         for s in 0..nsub {
             let idx = base + 2 * s;
             let tau1 = load(idx + 2);
             xn = map.apply_held(xn, &gvv, tau0, load(idx + 1), tau1);
             tau0 = tau1;
             let (i, om) = (xn[0], xn[1]);
-            peak_p = peak_p.max(v * i);
-            max_i = max_i.max(i.abs());
+            if FULL {
+                peak_p = peak_p.max(v * i);
+                max_i = max_i.max(i.abs());
+            }
             if s + 1 < nsub {
                 acc.interior_point(i, om, v);
-                s_load += tau0 * om;
+                if FULL {
+                    s_load += tau0 * om;
+                }
             }
         }
         // The period's last point (weight ½).
         acc.point(0.5, xn[0], xn[1], v);
-        s_load += 0.5 * tau0 * xn[1];
+        if FULL {
+            s_load += 0.5 * tau0 * xn[1];
+        }
         acc.end_period(v, ra, kb);
         if xn.iter().any(|c| !c.is_finite()) {
             divergence = Some((
@@ -1289,7 +1302,7 @@ mod tests {
         assert_eq!((g.steps, g.stage_points()), (2520, 50_401));
         assert!((g.control_time(2520) - 2.52).abs() < 1e-12);
         let s = SimSettings {
-            sample_time_s: 7e-4,
+            sample_time_s: 7.7e-4,
             ..SimSettings::default()
         };
         assert!(Grid::new(&t, &s).is_err());

@@ -250,7 +250,7 @@ fn battery_rows(out: &battery::BatteryOutcome) -> Result<Vec<Row>, Error> {
 /// # Errors
 /// [`Error::Internal`] if a built-in study fails (they are tested not to).
 pub fn run(progress: &dyn Progress) -> Result<Reproduction, Error> {
-    let studies = 3;
+    let studies = 4;
     progress.start("reproduce: built-in studies", studies);
     let mut rows = Vec::new();
     let mut outputs = OutputSet::new();
@@ -268,6 +268,11 @@ pub fn run(progress: &dyn Progress) -> Result<Reproduction, Error> {
     let (chain_rows, chain_outputs) = super::chain::chain_rows()?;
     rows.extend(chain_rows);
     outputs.add_all("chain", chain_outputs)?;
+    progress.inc(1);
+
+    let (leg_rows, leg_outputs) = super::leg::rows::leg_rows()?;
+    rows.extend(leg_rows);
+    outputs.add_all("leg", leg_outputs)?;
     progress.inc(1);
 
     progress.finish();

@@ -277,7 +277,7 @@ impl<'a> LegProblem<'a> {
                 let n = e.joints;
                 (e.total_energy_j, e.path[..n].contains(&EvalPath::Stepped))
             }
-            Evaluation::Stepped => (self.model.simulate(&scale, false)?.total_energy_j, true),
+            Evaluation::Stepped => (self.model.evaluate_stepped(&scale)?.total_energy_j, true),
         };
         let idx = self
             .space

@@ -337,6 +337,14 @@ impl LegSimulation {
                 case.settings.substeps,
                 case.settings.regeneration
             ));
+        if d.motor.electrical_time_constant_s() > 0.01 {
+            s = s.paragraph(format!(
+                "Warning: La/Ra = {} s. With this inductance the closed-loop poles of any PID sum to −Ra/La = {} s⁻¹ and the current can rise from rest at most at Va/La = {} A/s: the motor cannot follow a gait cycle (seed 001 Table 5 prints La = 0.121 H; limbkit's default preset reads it as 0.121 mH, ERRATA.md).",
+                fmt_num(d.motor.electrical_time_constant_s(), 3),
+                fmt_num(d.motor.closed_loop_pole_sum_per_s(), 3),
+                fmt_num(d.motor.max_current_slew_a_per_s(), 3)
+            ));
+        }
         if let Some(div) = &self.outcome.divergence {
             s = s.paragraph(format!(
                 "DIVERGED at t = {} s (joint {}): {}. The per-actuator figures cover the simulated {} s only; the cycle totals are not defined.",

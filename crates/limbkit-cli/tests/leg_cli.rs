@@ -1,0 +1,269 @@
+//! End-to-end tests of `limbkit leg simulate|optimize`: JSON shape, outputs, exit codes.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn limbkit(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_limbkit"))
+        .args(args)
+        .output()
+        .expect("run limbkit")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn tmp(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("limbkit-leg-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    let _ = std::fs::remove_file(&d);
+    d
+}
+
+fn default_study() -> String {
+    let o = limbkit(&["leg", "simulate", "--print-default"]);
+    assert!(o.status.success());
+    stdout(&o)
+}
+
+fn study_file(tag: &str, from: &str, to: &str) -> PathBuf {
+    let text = default_study();
+    assert!(text.contains(from), "{from}");
+    let p = tmp(tag).with_extension("toml");
+    std::fs::write(&p, text.replace(from, to)).unwrap();
+    p
+}
+
+fn json(o: &Output) -> serde_json::Value {
+    serde_json::from_slice(&o.stdout).expect("stdout is one JSON document")
+}
+
+fn sorted_keys(v: &serde_json::Value) -> Vec<String> {
+    let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
+    k.sort();
+    k
+}
+
+fn sorted(a: &[&str]) -> Vec<String> {
+    let mut k: Vec<String> = a.iter().map(|s| s.to_string()).collect();
+    k.sort();
+    k
+}
+
+#[test]
+fn simulate_json_and_table() {
+    let o = limbkit(&["leg", "simulate", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(
+        sorted_keys(&v),
+        sorted(&[
+            "design",
+            "mode",
+            "status",
+            "actuators",
+            "total_energy_j",
+            "total_avg_power_w",
+            "battery"
+        ])
+    );
+    assert_eq!(v["design"]["infill_pct"], serde_json::json!([60.0, 60.0]));
+    assert_eq!(v["status"], "ok");
+    assert_eq!(v["actuators"].as_array().unwrap().len(), 3);
+    // --infill picks the design: Table 3 grid at 70 % is 3028 g / 1287 g.
+    let o = limbkit(&[
+        "leg",
+        "simulate",
+        "--infill",
+        "70,70",
+        "--mode",
+        "load-disturbance",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(
+        v["design"]["masses_kg"],
+        serde_json::json!([3.028, 1.287, 1.287])
+    );
+    // Reference vectors: 105.074779292 J for this design (tests/refs in the library).
+    let e = v["total_energy_j"].as_f64().unwrap();
+    assert!((e - 105.074779292).abs() < 1e-6, "{e}");
+    let o = limbkit(&["leg", "simulate"]);
+    assert!(o.status.success());
+    assert!(stdout(&o).contains("max_tracking_error_rad") || stdout(&o).contains("max_tracking"));
+}
+
+#[test]
+fn simulate_writes_plots_and_report() {
+    let dir = tmp("sim-out");
+    let o = limbkit(&["leg", "simulate", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in [
+        "summary.json",
+        "actuators.csv",
+        "trace.csv",
+        "trajectories.png",
+        "tracking_errors.png",
+        "torques.svg",
+        "currents.png",
+        "power.png",
+        "report.html",
+    ] {
+        assert!(dir.join(f).is_file(), "{f}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn printed_motor_and_coupled_mode() {
+    let o = limbkit(&[
+        "leg",
+        "simulate",
+        "--motor",
+        "ege_kucuk_2023_printed",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["status"], "diverged");
+    assert!(v["total_energy_j"].is_null() && v["battery"].is_null());
+    assert!(!stdout(&o).contains("NaN"));
+    let o = limbkit(&["leg", "simulate", "--motor", "ege_kucuk_2023_printed"]);
+    assert!(o.status.success());
+    assert!(stdout(&o).contains("DIVERGED"), "{}", stdout(&o));
+    let o = limbkit(&["leg", "simulate", "--mode", "coupled", "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(json(&o)["mode"], "coupled");
+    assert_eq!(json(&o)["status"], "ok");
+}
+
+#[test]
+fn optimize_json_and_outputs() {
+    let dir = tmp("opt-out");
+    let o = limbkit(&[
+        "leg",
+        "optimize",
+        "--format",
+        "json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(
+        sorted_keys(&v),
+        sorted(&["pso", "exhaustive", "table6", "table7"])
+    );
+    assert_eq!(
+        sorted_keys(&v["pso"]["best"]),
+        sorted(&["infill_pct", "energy_j", "feasible"])
+    );
+    assert_eq!(
+        sorted_keys(&v["exhaustive"]),
+        sorted(&["best", "n_feasible"])
+    );
+    assert_eq!(v["pso"]["repeats"].as_array().unwrap().len(), 10);
+    let found = v["pso"]["found_true_optimum"].as_u64().unwrap();
+    assert!(found >= 6, "{found}");
+    assert_eq!(
+        v["exhaustive"]["best"]["infill_pct"],
+        serde_json::json!([50.0, 50.0])
+    );
+    for f in [
+        "summary.json",
+        "designs.csv",
+        "repeats.csv",
+        "table6.csv",
+        "table7.csv",
+        "convergence.png",
+        "energy_landscape.png",
+        "optimum/tracking_errors.png",
+        "report.html",
+    ] {
+        assert!(dir.join(f).is_file(), "{f}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = limbkit(&["leg", "optimize", "--quiet"]);
+    assert!(o.status.success());
+    assert!(stdout(&o).contains("Table 6"));
+}
+
+#[test]
+fn bad_input_exits_2() {
+    let p = study_file(
+        "unknown-motor-field",
+        "preset = \"ege_kucuk_2023\"",
+        "preset = \"ege_kucuk_2023\"\nbrush_drop = \"1 V\"",
+    );
+    let o = limbkit(&["leg", "simulate", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("brush_drop"), "{}", stderr(&o));
+    let p = study_file(
+        "negative-resistance",
+        "preset = \"ege_kucuk_2023\"",
+        "preset = \"ege_kucuk_2023\"\nresistance = \"-0.346 ohm\"",
+    );
+    let o = limbkit(&["leg", "optimize", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("motor.resistance"), "{}", stderr(&o));
+    for args in [
+        &["leg", "simulate", "--infill", "61,60"][..],
+        &["leg", "simulate", "--infill", "60"][..],
+        &["leg", "simulate", "--motor", "maxon"][..],
+        &["leg", "simulate", "--mode", "hybrid"][..],
+        &["leg", "simulate", "/nonexistent/leg.toml"][..],
+    ] {
+        let o = limbkit(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+    }
+    // Unstable gains are an outcome, not an input error.
+    let p = study_file("unstable", "kp = 400 ", "kp = 50000 ");
+    let o = limbkit(&["leg", "simulate", p.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(json(&o)["status"], "diverged");
+}
+
+#[test]
+fn study_with_relative_table_files() {
+    let dir = tmp("tables");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("masses.csv"),
+        "infill_pct,m1_pla_g,m3_pla_g\n40,2800,1000\n60,2910,1080\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("k.csv"),
+        "infill_pct,k_theta1_n_m_per_rad,k_theta2_n_m_per_rad,k_theta3_n_m_per_rad\n40,90000,90000,90000\n60,107875,107875,107875\n",
+    )
+    .unwrap();
+    let text = default_study()
+        .replace(
+            "masses = \"builtin:ege_kucuk_2023_table3\"",
+            "masses = \"masses.csv\"",
+        )
+        .replace(
+            "stiffness = \"builtin:ege_kucuk_2023_table4\"",
+            "stiffness = \"k.csv\"",
+        )
+        .replace("pattern = \"grid\"", "pattern = \"pla\"")
+        .replace("patterns = [\"grid\"]", "patterns = [\"pla\"]");
+    let p = dir.join("study.toml");
+    std::fs::write(&p, text).unwrap();
+    let o = limbkit(&["leg", "optimize", p.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(
+        v["table6"][0]["infill_pct"],
+        serde_json::json!([40.0, 40.0])
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
