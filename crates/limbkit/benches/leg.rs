@@ -25,8 +25,25 @@
 //! * `optimize_end_to_end`: `limbkit leg optimize`'s computation without writing files (study,
 //!   model, designs, exhaustive, PSO, Table 6 simulations).
 //!
-//! Past figures (medians, wall clock, 2-core shared dev machine, load average ~2–4,
-//! 2026-12-13): see the closing report; the numbers there come from this bench.
+//! Past figures (medians, wall clock, 2-core shared dev machine, load average 3.5–4 from other
+//! builds, so parallel runs got little of the second core):
+//!
+//! | benchmark | median | target | Python reference |
+//! |---|---|---|---|
+//! | precompute (once per trajectory, drive, setting) | 21.3 ms | — | — |
+//! | cycle/superposition (all energy parts, exact tracking errors) | 16.6 µs | < 0.5 ms | 47 ms |
+//! | cycle/superposition_energy_only | 0.16 µs | < 0.5 ms | 47 ms |
+//! | cycle/stepped (25,200 RK4 substeps, every figure) | 0.70 ms | < 0.5 ms | 47 ms |
+//! | cycle/plain_rnea | 16.6 ms | — | — |
+//! | designs_676/superposition_exhaustive | 0.21 ms | < 0.3 s | 8.3 s |
+//! | designs_676/stepped_exhaustive | 0.41 s | < 0.3 s | 8.3 s |
+//! | pso_paper/superposition (6,100 evaluations, memo off) | 1.73 ms | < 1 s | 81.8 s |
+//! | pso_paper/stepped (6,100 stepped simulations) | 3.43 s | < 1 s | 81.8 s |
+//! | optimize_end_to_end | 48.5 ms | — | — |
+//!
+//! The design-search path (superposition, certified per joint, stepped where the voltage limit
+//! is reached) meets every target; the fully stepped engine, which the design search needs only
+//! for saturating designs, misses the cycle and PSO targets on this machine.
 
 use std::hint::black_box;
 use std::time::Duration;

@@ -446,6 +446,8 @@ pub struct OptimizationDetails {
     pub simulations: Vec<LegSimulation>,
     /// Constraints that exclude designs lighter than the optimum, with counts.
     pub excluded_lighter: Vec<(String, usize)>,
+    /// Every constraint that some design violates, with the number of designs violating it.
+    pub violated_by: Vec<(String, usize)>,
     /// Constraints within 1 % of their limit at the optimum.
     pub active_at_optimum: Vec<String>,
     /// Number of designs.
@@ -533,6 +535,18 @@ pub(super) fn optimize(case: &LegCase, control: Control<'_>) -> Result<LegOptimi
             }
         }
     }
+    let mut violated = vec![0usize; CONSTRAINTS.len()];
+    for d in &designs {
+        for (k, g) in d.g.iter().enumerate() {
+            violated[k] += usize::from(*g > 0.0);
+        }
+    }
+    let violated_by = CONSTRAINTS
+        .iter()
+        .zip(&violated)
+        .filter(|(_, c)| **c > 0)
+        .map(|(n, c)| (n.to_string(), *c))
+        .collect();
     let excluded_lighter = CONSTRAINTS
         .iter()
         .zip(&excluded)
@@ -627,6 +641,7 @@ pub(super) fn optimize(case: &LegCase, control: Control<'_>) -> Result<LegOptimi
             pso,
             simulations,
             excluded_lighter,
+            violated_by,
             active_at_optimum,
             n_designs,
             stepped_designs,

@@ -486,11 +486,60 @@ impl LegOptimization {
         t
     }
 
+    /// The constraints at the exhaustive optimum: value, limit, g.
+    pub fn constraints_table(&self, case: &LegCase) -> Table {
+        let mut t = Table::new(["constraint", "value", "limit", "unit", "g"]);
+        let best = self
+            .details
+            .designs
+            .iter()
+            .find(|d| d.design.infill_pct == self.exhaustive.best.infill_pct);
+        if let Some(d) = best {
+            let o = &case.optimize;
+            for j in 0..3 {
+                t.push([
+                    CONSTRAINTS[j].to_string(),
+                    fmt_num(d.max_torque_nm[j], 5),
+                    fmt_num(o.torque_limit[j].si(), 4),
+                    "N m".into(),
+                    fmt_num(d.g[j], 3),
+                ]);
+            }
+            t.push([
+                CONSTRAINTS[3].to_string(),
+                "largest relative excess".into(),
+                "0".into(),
+                "1".into(),
+                fmt_num(d.g[3], 3),
+            ]);
+            t.push([
+                CONSTRAINTS[4].to_string(),
+                fmt_num(d.max_deflection_m * 1e3, 4),
+                fmt_num(o.deflection_limit.si() * 1e3, 4),
+                "mm".into(),
+                fmt_num(d.g[4], 3),
+            ]);
+            t.push([
+                CONSTRAINTS[5].to_string(),
+                if d.g[5] > 0.0 {
+                    "diverged"
+                } else {
+                    "completed"
+                }
+                .into(),
+                "completed".into(),
+                String::new(),
+                fmt_num(d.g[5], 3),
+            ]);
+        }
+        t
+    }
+
     /// Text on which constraint decides the optimum.
     pub fn binding_note(&self) -> String {
         let d = &self.details;
         let lighter = if d.excluded_lighter.is_empty() {
-            "no lighter design is infeasible: the optimum is the lightest design of the space, and no constraint binds".to_string()
+            "no design lighter than the optimum is infeasible, so no constraint decides it (without constraints the optimum would be the same)".to_string()
         } else {
             format!(
                 "lighter designs are excluded by: {}",
@@ -509,7 +558,19 @@ impl LegOptimization {
                 d.active_at_optimum.join(", ")
             )
         };
-        format!("{lighter}; {active}.")
+        let violated = if d.violated_by.is_empty() {
+            "every design is feasible".to_string()
+        } else {
+            format!(
+                "infeasible designs by constraint: {}",
+                d.violated_by
+                    .iter()
+                    .map(|(n, c)| format!("{n} {c}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        };
+        format!("{lighter}; {active}; {violated}.")
     }
 
     /// Energy over the design grid: one line per links-2–3 infill, against the link-1 infill,
@@ -635,7 +696,18 @@ impl LegOptimization {
         .section(
             Section::new("Result")
                 .paragraph(self.headline())
-                .paragraph(self.binding_note())
+                .paragraph(format!(
+                    "Energy rises with every link mass (designs.csv), so the optimum is the lightest feasible design; {}",
+                    self.binding_note()
+                ))
+                .paragraph(format!(
+                    "Trajectory: {}. Deflection δχ = J K⁻¹ Jᵀ F along the cycle with F = ({}, {}, {}) N in the chain's base frame and the joint stiffness of Table 4 by infill (k1 from link 1's, k2 = k3 from links 2–3's).",
+                    case.trajectory_label,
+                    case.optimize.force[0].si(),
+                    case.optimize.force[1].si(),
+                    case.optimize.force[2].si()
+                ))
+                .table("Constraints at the optimum (g ≤ 0 is satisfied)", self.constraints_table(case))
                 .paragraph(format!(
                     "PSO: {} particles, {} generations, {} repeats from master seed {}; memo {}; every design evaluated by {} ({} of {} designs needed the stepped engine).",
                     pso.particles(),

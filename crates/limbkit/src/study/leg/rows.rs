@@ -120,7 +120,7 @@ pub fn leg_rows() -> Result<(Vec<Row>, OutputSet), Error> {
     // The optimum.
     let best = &opt.exhaustive.best;
     let opt_note = format!(
-        "energy rises with every link mass, so the lightest feasible design wins; limbkit's is {}/{} %, and {} ERRATA.md: the paper shows no constraint that excludes designs lighter than 60 %",
+        "energy rises with every link mass, so the lightest feasible design wins; limbkit's is {}/{} %: {} ERRATA.md: the paper shows no constraint that excludes designs lighter than 60 %",
         best.infill_pct[0],
         best.infill_pct[1],
         opt.binding_note()
