@@ -496,9 +496,9 @@ impl LegOptimization {
             .find(|d| d.design.infill_pct == self.exhaustive.best.infill_pct);
         if let Some(d) = best {
             let o = &case.optimize;
-            for j in 0..3 {
+            for (j, name) in CONSTRAINTS.iter().enumerate().take(3) {
                 t.push([
-                    CONSTRAINTS[j].to_string(),
+                    name.to_string(),
                     fmt_num(d.max_torque_nm[j], 5),
                     fmt_num(o.torque_limit[j].si(), 4),
                     "N m".into(),
