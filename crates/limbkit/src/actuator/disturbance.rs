@@ -80,8 +80,8 @@ pub enum EvalPath {
 pub struct DesignEnergy {
     /// Joints used (the first `n` entries of the arrays).
     pub joints: usize,
-    /// Completed, poor tracking, or diverged (then the energies are NaN-free zeros and
-    /// `total_energy_j` is `None`).
+    /// Completed, poor tracking, or diverged (then a stopped joint's energies cover its
+    /// simulated part only, all finite, and `total_energy_j` is `None`).
     pub status: SimStatus,
     /// Energy per joint under the regeneration setting (J).
     pub energy_j: [f64; MAX_DOF],
