@@ -14,7 +14,7 @@ use limbkit::study::StudySource;
 #[derive(Debug, Parser)]
 #[command(name = "limbkit", version, about = "limbkit: design, simulate and optimise powered prosthetic legs", long_about = None)]
 #[command(
-    after_help = "Not yet built (planned, see ARCHITECTURE.md): leg.\n\nUnits: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
+    after_help = "Units: every quantity may carry its unit (\"30 mm\", \"33 deg\", \"2910 g\"); a bare number is SI.\nExit codes: 0 success, 2 bad input, 1 internal error."
 )]
 pub(crate) struct Cli {
     /// Hide progress bars.
@@ -43,6 +43,9 @@ pub(crate) enum Command {
     Fourbar(crate::cmd::fourbar::FourbarArgs),
     /// The whole knee design of seed 000: synthesis, cycloid, torque chain, demand check, report.
     Knee(crate::cmd::knee::KneeArgs),
+    /// Leg energy study: DC motors under PID, energy per gait cycle, infill optimisation,
+    /// battery life (seed 001 Sections 5-8).
+    Leg(crate::cmd::leg::LegArgs),
 }
 
 /// Arguments of `limbkit reproduce`.

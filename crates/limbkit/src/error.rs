@@ -6,8 +6,10 @@
 //! (exit code 1). Outcomes such as "the optimizer stopped at its generation limit" are not errors;
 //! they are status enums in the modules that produce them.
 
+use crate::actuator::ActuatorError;
 use crate::chain::ChainError;
 use crate::gait::GaitError;
+use crate::materials::MaterialsError;
 use crate::mechanism::cycloid::CycloidError;
 use crate::mechanism::drivetrain::DrivetrainError;
 use crate::mechanism::fourbar::FourBarError;
@@ -80,6 +82,12 @@ pub enum Error {
     /// A drivetrain could not be built or evaluated.
     #[error(transparent)]
     Drivetrain(#[from] DrivetrainError),
+    /// A motor, gearbox, controller or simulation parameter is invalid.
+    #[error(transparent)]
+    Actuator(#[from] ActuatorError),
+    /// An infill table (link masses, joint stiffness) is unusable or lacks a row.
+    #[error(transparent)]
+    Materials(#[from] MaterialsError),
     /// Something that should not happen did: a bug in limbkit, not in the input.
     #[error("internal error: {0}")]
     Internal(String),
@@ -97,6 +105,8 @@ impl Error {
             Error::Cycloid(e) => e.is_input_error(),
             Error::Chain(e) => e.is_input_error(),
             Error::Drivetrain(e) => e.is_input_error(),
+            Error::Actuator(e) => e.is_input_error(),
+            Error::Materials(_) => true,
             Error::Internal(_) => false,
         }
     }

@@ -6,6 +6,7 @@ pub(crate) mod cycloid;
 pub(crate) mod fourbar;
 pub(crate) mod gait;
 pub(crate) mod knee;
+pub(crate) mod leg;
 pub(crate) mod optimize;
 mod reproduce;
 
@@ -22,5 +23,6 @@ pub(crate) fn run(cli: Cli) -> Result<(), CliError> {
         Command::Chain(a) => chain::run(&a),
         Command::Fourbar(a) => fourbar::run(&a, cli.quiet),
         Command::Knee(a) => knee::run(&a, cli.quiet),
+        Command::Leg(a) => leg::run(&a, cli.quiet),
     }
 }

@@ -10,6 +10,8 @@
 //! * [`fourbar`]: seed 000 Table 5 and Eq 19 as reproduce rows (four-bar synthesis study).
 //! * [`knee`]: seed 000 end to end: gait target, four-bar synthesis, cycloid, torque chain,
 //!   demand against capability, the paper's Tables 4–5, report and CAD files.
+//! * [`leg`]: the leg energy study: DC motors under PID, energy per cycle, infill optimisation,
+//!   battery life (seed 001 Sections 5–8, Tables 3–7).
 //! * [`reproduce`]: runs every built-in paper study and compares with the printed values.
 
 pub mod battery;
@@ -18,6 +20,7 @@ pub mod cycloid;
 pub mod file;
 pub mod fourbar;
 pub mod knee;
+pub mod leg;
 pub mod reproduce;
 
 /// The text of a study file and where it came from.

@@ -250,7 +250,7 @@ fn battery_rows(out: &battery::BatteryOutcome) -> Result<Vec<Row>, Error> {
 /// # Errors
 /// [`Error::Internal`] if a built-in study fails (they are tested not to).
 pub fn run(progress: &dyn Progress) -> Result<Reproduction, Error> {
-    let studies = 5;
+    let studies = 6;
     progress.start("reproduce: built-in studies", studies);
     let mut rows = Vec::new();
     let mut outputs = OutputSet::new();
@@ -274,6 +274,11 @@ pub fn run(progress: &dyn Progress) -> Result<Reproduction, Error> {
     progress.inc(1);
 
     rows.extend(super::knee::knee_rows()?);
+    progress.inc(1);
+
+    let (leg_rows, leg_outputs) = super::leg::rows::leg_rows()?;
+    rows.extend(leg_rows);
+    outputs.add_all("leg", leg_outputs)?;
     progress.inc(1);
 
     progress.finish();
