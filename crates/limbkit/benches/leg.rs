@@ -25,25 +25,27 @@
 //! * `optimize_end_to_end`: `limbkit leg optimize`'s computation without writing files (study,
 //!   model, designs, exhaustive, PSO, Table 6 simulations).
 //!
-//! Past figures (medians, wall clock, 2-core shared dev machine, load average 3.5–4 from other
-//! builds, so parallel runs got little of the second core):
+//! Figures (criterion medians, wall clock, 2-core VM, 2026-12-12, quiet machine but with
+//! ±20 % drift between runs; `cycle/plain_rnea` is given as a yardstick of the drift):
 //!
 //! | benchmark | median | target | Python reference |
 //! |---|---|---|---|
 //! | precompute (once per trajectory, drive, setting) | 21.3 ms | — | — |
-//! | cycle/superposition (all energy parts, exact tracking errors) | 16.6 µs | < 0.5 ms | 47 ms |
-//! | cycle/superposition_energy_only | 0.16 µs | < 0.5 ms | 47 ms |
-//! | cycle/stepped (25,200 RK4 substeps, every figure) | 0.70 ms | < 0.5 ms | 47 ms |
-//! | cycle/plain_rnea | 16.6 ms | — | — |
-//! | designs_676/superposition_exhaustive | 0.21 ms | < 0.3 s | 8.3 s |
-//! | designs_676/stepped_exhaustive | 0.41 s | < 0.3 s | 8.3 s |
-//! | pso_paper/superposition (6,100 evaluations, memo off) | 1.73 ms | < 1 s | 81.8 s |
-//! | pso_paper/stepped (6,100 stepped simulations) | 3.43 s | < 1 s | 81.8 s |
-//! | optimize_end_to_end | 48.5 ms | — | — |
+//! | cycle/superposition (all energy parts, exact tracking errors) | 22.7 µs | < 0.5 ms | 47 ms |
+//! | cycle/superposition_energy_only | 0.22 µs | < 0.5 ms | 47 ms |
+//! | cycle/stepped (25,200 RK4 substeps, every figure; joints on 2 threads) | 0.56 ms | < 0.5 ms | 47 ms |
+//! | cycle/plain_rnea | 18.9 ms | — | — |
+//! | designs_676/superposition_exhaustive | 0.17 ms | < 0.3 s | 8.3 s |
+//! | designs_676/stepped_exhaustive | 0.25 s | < 0.3 s | 8.3 s |
+//! | pso_paper/superposition (6,100 evaluations, memo off) | 1.46 ms | < 1 s | 81.8 s |
+//! | pso_paper/stepped (6,100 stepped simulations) | 1.77 s | < 1 s | 81.8 s |
+//! | optimize_end_to_end | 53.2 ms | — | — |
 //!
 //! The design-search path (superposition, certified per joint, stepped where the voltage limit
-//! is reached) meets every target; the fully stepped engine, which the design search needs only
-//! for saturating designs, misses the cycle and PSO targets on this machine.
+//! is reached) meets every target by two to three orders of magnitude. The fully stepped
+//! engine meets the 676-design target; one stepped cycle is just above 0.5 ms (its three
+//! joints are independent, so two cores give at best 2/3 of the serial ~0.6–0.7 ms, and the
+//! substep recursion is latency-bound), and 6,100 stepped simulations take 1.8 s.
 
 use std::hint::black_box;
 use std::time::Duration;

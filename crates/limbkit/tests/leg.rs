@@ -475,3 +475,43 @@ fn coupled_mode_agrees_with_load_disturbance_at_the_paper_optimum() {
     .unwrap();
     assert_ne!(plain.status, SimStatus::Ok);
 }
+
+#[test]
+fn stepped_simulation_is_bit_identical_on_one_or_many_threads() {
+    // `simulate` runs the joints in parallel; each joint's figures must not depend on it,
+    // including the printed-La drive (saturating, its loop unstable: reported as diverged)
+    // and the traced run.
+    let chain = prosthesis();
+    let traj = Trajectory::seed001_table2();
+    let settings = SimSettings::default();
+    for (drive, converges) in [
+        (DriveSpec::ege_kucuk_2023(), true),
+        (
+            DriveSpec {
+                motor: DcMotor::ege_kucuk_2023_printed(),
+                ..DriveSpec::ege_kucuk_2023()
+            },
+            false,
+        ),
+    ] {
+        let model = LoadDisturbanceModel::new(&chain, &traj, &[drive; 3], &settings).unwrap();
+        let s = scale(3.028, 1.287);
+        let run = |threads: usize, trace: bool| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| model.simulate(&s, trace).unwrap())
+        };
+        for trace in [false, true] {
+            let one = run(1, trace);
+            assert_eq!(one, run(3, trace), "trace = {trace}");
+            assert_eq!(
+                one.total_energy_j.is_some_and(f64::is_finite),
+                converges,
+                "{:?}",
+                one.status
+            );
+        }
+    }
+}

@@ -30,6 +30,9 @@
 //! engine instead. Both paths give the same numbers to round-off (tested against the plain
 //! RNEA-calling reference [`super::sim::simulate_reference`]).
 
+use std::borrow::Cow;
+
+use rayon::prelude::*;
 use serde::Serialize;
 
 use super::ActuatorError;
@@ -280,6 +283,56 @@ impl LoadDisturbanceModel {
         t
     }
 
+    /// Joint `j`'s feed-forward voltage at the control instants for scales `scale` (V): the
+    /// mass-independent part, plus the load term of the `Model` feed-forward (which allocates).
+    fn feedforward(&self, j: usize, scale: &[f64]) -> Cow<'_, [f64]> {
+        if self.settings.feedforward != Feedforward::Model {
+            return Cow::Borrowed(&self.ff0[j]);
+        }
+        let d = &self.drives[j];
+        let geff = d.gearbox.ratio * d.gearbox.efficiency;
+        let m = &d.motor;
+        Cow::Owned(
+            (0..self.grid.steps)
+                .map(|k| {
+                    self.ff0[j][k]
+                        + m.resistance_ohm * self.load(j, scale, 2 * k * self.grid.substeps)
+                            / (geff * m.torque_constant_n_m_per_a)
+                })
+                .collect(),
+        )
+    }
+
+    /// Joint `j` by the stepped engine with every figure, and its trace columns (actual, error,
+    /// voltage, current, power, torque) if `trace`.
+    #[allow(clippy::type_complexity)]
+    fn run_traced(
+        &self,
+        j: usize,
+        scale: &[f64],
+        trace: bool,
+    ) -> Result<(super::sim::JointRun, Option<[Vec<f64>; 6]>), ActuatorError> {
+        let feedforward = self.feedforward(j, scale);
+        let reference = JointReference {
+            theta: &self.theta[j],
+            feedforward: &feedforward,
+        };
+        let mut cols: [Vec<f64>; 6] = Default::default();
+        let run = {
+            let [a, e, v, i, p, t] = &mut cols;
+            let jt = trace.then_some(JointTrace {
+                actual: a,
+                error: e,
+                voltage: v,
+                current: i,
+                power: p,
+                torque: t,
+            });
+            self.run_stepped(j, scale, &reference, jt, true)?
+        };
+        Ok((run, trace.then_some(cols)))
+    }
+
     /// Runs the stepped engine for joint `j` with the load formed from the basis (a 3-link
     /// specialisation for the prosthesis, the general form otherwise).
     fn run_stepped(
@@ -481,41 +534,15 @@ impl LoadDisturbanceModel {
         let mut results = Vec::with_capacity(n);
         let mut divergence: Option<Divergence> = None;
         let mut simulated = self.grid.duration();
-        for j in 0..n {
-            let ff: Vec<f64>;
-            let feedforward: &[f64] = if self.settings.feedforward == Feedforward::Model {
-                let d = &self.drives[j];
-                let geff = d.gearbox.ratio * d.gearbox.efficiency;
-                let m = &d.motor;
-                ff = (0..self.grid.steps)
-                    .map(|k| {
-                        self.ff0[j][k]
-                            + m.resistance_ohm * self.load(j, scale, 2 * k * self.grid.substeps)
-                                / (geff * m.torque_constant_n_m_per_a)
-                    })
-                    .collect();
-                &ff
-            } else {
-                &self.ff0[j]
-            };
-            let reference = JointReference {
-                theta: &self.theta[j],
-                feedforward,
-            };
-            let mut cols: [Vec<f64>; 6] = Default::default();
-            let run = {
-                let [a, e, v, i, p, t] = &mut cols;
-                let jt = tr.as_ref().map(|_| JointTrace {
-                    actual: a,
-                    error: e,
-                    voltage: v,
-                    current: i,
-                    power: p,
-                    torque: t,
-                });
-                self.run_stepped(j, scale, &reference, jt, true)?
-            };
-            if let Some(t) = tr.as_mut() {
+        // The joints are independent in this mode: run them in parallel (each joint's figures
+        // do not depend on the thread count), then assemble in joint order.
+        let runs: Vec<_> = (0..n)
+            .into_par_iter()
+            .map(|j| self.run_traced(j, scale, trace))
+            .collect();
+        for (j, run) in runs.into_iter().enumerate() {
+            let (run, cols) = run?;
+            if let (Some(t), Some(cols)) = (tr.as_mut(), cols) {
                 let [a, e, v, i, p, tq] = cols;
                 t.desired_rad
                     .push(self.theta[j][..self.grid.steps].to_vec());
@@ -721,28 +748,13 @@ impl LoadDisturbanceModel {
         scale: &[f64],
         out: &mut DesignEnergy,
     ) -> Result<bool, ActuatorError> {
-        let d = &self.drives[j];
-        let ff: Vec<f64>;
-        let feedforward: &[f64] = if self.settings.feedforward == Feedforward::Model {
-            let geff = d.gearbox.ratio * d.gearbox.efficiency;
-            let m = &d.motor;
-            ff = (0..self.grid.steps)
-                .map(|k| {
-                    self.ff0[j][k]
-                        + m.resistance_ohm * self.load(j, scale, 2 * k * self.grid.substeps)
-                            / (geff * m.torque_constant_n_m_per_a)
-                })
-                .collect();
-            &ff
-        } else {
-            &self.ff0[j]
-        };
+        let feedforward = self.feedforward(j, scale);
         let run = self.run_stepped(
             j,
             scale,
             &JointReference {
                 theta: &self.theta[j],
-                feedforward,
+                feedforward: &feedforward,
             },
             None,
             false,

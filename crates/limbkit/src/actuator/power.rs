@@ -56,11 +56,11 @@ pub struct EnergyParts {
 /// [`EnergyAccumulator::end_period`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct EnergyAccumulator {
-    // Within the current period: Σ w i, Σ w i², Σ w ω i, Σ w max(−v i, 0).
+    // Within the current period (the voltage is held): Σ w i, Σ w i², Σ w ω i, Σ w |i|.
     si: f64,
     sii: f64,
     swi: f64,
-    sneg: f64,
+    sabs: f64,
     // Over the whole run, in units of (substep length) × power.
     total: f64,
     resistive: f64,
@@ -72,24 +72,23 @@ pub struct EnergyAccumulator {
 
 impl EnergyAccumulator {
     /// Adds one grid point with weight `w` (½ or 1): current `i` (A), EMF speed `omega`
-    /// (rad/s at the motor, so that `V_e = Kb ω`), held voltage `v` (V).
+    /// (rad/s at the motor, so that `V_e = Kb ω`). The period's held voltage is given to
+    /// [`EnergyAccumulator::end_period`].
     #[inline(always)]
-    pub fn point(&mut self, w: f64, i: f64, omega: f64, v: f64) {
+    pub fn point(&mut self, w: f64, i: f64, omega: f64) {
         self.si += w * i;
         self.sii += w * i * i;
         self.swi += w * omega * i;
-        let p = v * i;
-        self.sneg += w * if p < 0.0 { -p } else { 0.0 };
+        self.sabs += w * i.abs();
     }
 
     /// [`EnergyAccumulator::point`] with weight 1 (an interior point of the period).
     #[inline(always)]
-    pub fn interior_point(&mut self, i: f64, omega: f64, v: f64) {
+    pub fn interior_point(&mut self, i: f64, omega: f64) {
         self.si += i;
         self.sii += i * i;
         self.swi += omega * i;
-        let p = v * i;
-        self.sneg += if p < 0.0 { -p } else { 0.0 };
+        self.sabs += i.abs();
     }
 
     /// Closes a control period with held voltage `v` for a motor with `ra` (Ω) and `kb`
@@ -104,13 +103,16 @@ impl EnergyAccumulator {
         self.emf += pe;
         // P_L = La i di/dt = i (v − Ra i − Kb ω), the model's di/dt.
         self.inductive += pt - pr - pe;
+        // With v held, Σ w max(−v i, 0) = (|v| Σ w |i| − v Σ w i) / 2 (for v ≥ 0 the negative
+        // currents regenerate, for v < 0 the positive ones), and
         // Σ w max(P, 0) = Σ w P + Σ w max(−P, 0).
-        self.drawn += pt + self.sneg;
-        self.regenerated += self.sneg;
+        let sneg = (0.5 * (v.abs() * self.sabs - pt)).max(0.0);
+        self.drawn += pt + sneg;
+        self.regenerated += sneg;
         self.si = 0.0;
         self.sii = 0.0;
         self.swi = 0.0;
-        self.sneg = 0.0;
+        self.sabs = 0.0;
     }
 
     /// The energies (J) for substep length `h` (s).
@@ -141,7 +143,7 @@ mod tests {
         // E_T = h v Σ w i = 2 J; E_R = 1.5 J; E_E = 0.5 × 0.1 × 20 = 1 J; E_L = 2 − 1.5 − 1 = −0.5 J.
         let mut a = EnergyAccumulator::default();
         for (w, i) in [(0.5, 0.0), (1.0, 1.0), (0.5, 2.0)] {
-            a.point(w, i, 10.0, 2.0);
+            a.point(w, i, 10.0);
         }
         a.end_period(2.0, 1.0, 0.1);
         let e = a.finish(0.5, Regeneration::Credited);
@@ -156,8 +158,8 @@ mod tests {
     fn clipping_drops_negative_power() {
         // v = −1 V with i = 1 A: P = −1 W over 1 s (one substep, two points of weight ½).
         let mut a = EnergyAccumulator::default();
-        a.point(0.5, 1.0, 0.0, -1.0);
-        a.point(0.5, 1.0, 0.0, -1.0);
+        a.point(0.5, 1.0, 0.0);
+        a.point(0.5, 1.0, 0.0);
         a.end_period(-1.0, 0.0, 0.0);
         let c = a.finish(1.0, Regeneration::Clipped);
         assert_eq!(
@@ -165,5 +167,26 @@ mod tests {
             (0.0, -1.0, 1.0)
         );
         assert_eq!(a.finish(1.0, Regeneration::Credited).energy_j, -1.0);
+    }
+
+    #[test]
+    fn mixed_sign_currents_within_a_period() {
+        // h = 1 s, currents −1, 1, −2 A with weights ½, 1, ½. With v = 2 V: P = −2, 2, −4 W,
+        // max(−P, 0) = 2, 0, 4 → regenerated ½·2 + 0 + ½·4 = 3 J, signed −1 + 2 − 2 = −1 J,
+        // drawn 0 + 2 + 0 = 2 J. With v = −2 V: P = 2, −2, 4 W → regenerated 2 J, signed 1 J,
+        // drawn ½·2 + 0 + ½·4 = 3 J.
+        for (v, regen, signed, drawn) in [(2.0, 3.0, -1.0, 2.0), (-2.0, 2.0, 1.0, 3.0)] {
+            let mut a = EnergyAccumulator::default();
+            for (w, i) in [(0.5, -1.0), (1.0, 1.0), (0.5, -2.0)] {
+                a.point(w, i, 0.0);
+            }
+            a.end_period(v, 0.0, 0.0);
+            let c = a.finish(1.0, Regeneration::Clipped);
+            assert_eq!(
+                (c.regenerated_j, c.signed_energy_j, c.energy_j),
+                (regen, signed, drawn),
+                "v = {v} V"
+            );
+        }
     }
 }

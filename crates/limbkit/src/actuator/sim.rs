@@ -702,10 +702,11 @@ pub(crate) fn run_joint<const FULL: bool>(
         let mut tau0 = load(base);
         // The period's first point (trapezoid weight ½).
         if FULL {
-            peak_p = peak_p.max(v * xn[0]);
             s_load += 0.5 * tau0 * xn[1];
         }
-        acc.point(0.5, xn[0], xn[1], v);
+        acc.point(0.5, xn[0], xn[1]);
+        // The period's current range: with v held, its peak power is v·max i or v·min i.
+        let (mut i_hi, mut i_lo) = (xn[0], xn[0]);
         for s in 0..nsub {
             let idx = base + 2 * s;
             let tau1 = load(idx + 2);
@@ -713,20 +714,23 @@ pub(crate) fn run_joint<const FULL: bool>(
             tau0 = tau1;
             let (i, om) = (xn[0], xn[1]);
             if FULL {
-                peak_p = peak_p.max(v * i);
-                max_i = max_i.max(i.abs());
+                // Plain compares (a NaN is caught at the period's end).
+                i_hi = if i > i_hi { i } else { i_hi };
+                i_lo = if i < i_lo { i } else { i_lo };
             }
             if s + 1 < nsub {
-                acc.interior_point(i, om, v);
+                acc.interior_point(i, om);
                 if FULL {
                     s_load += tau0 * om;
                 }
             }
         }
         // The period's last point (weight ½).
-        acc.point(0.5, xn[0], xn[1], v);
+        acc.point(0.5, xn[0], xn[1]);
         if FULL {
             s_load += 0.5 * tau0 * xn[1];
+            peak_p = peak_p.max(v * i_hi).max(v * i_lo);
+            max_i = max_i.max(i_hi).max(-i_lo);
         }
         acc.end_period(v, ra, kb);
         if xn.iter().any(|c| !c.is_finite()) {
@@ -896,7 +900,7 @@ pub fn simulate_reference(
             for j in 0..n {
                 let (d, xj) = (&drives[j], x[j]);
                 let w = if s == 0 { 0.5 } else { 1.0 };
-                acc[j].point(w, xj[0], xj[1], v[j]);
+                acc[j].point(w, xj[0], xj[1]);
                 shaft[j] += w * xj[0] * xj[1];
                 loadw[j] += w * t0l[j] * xj[1];
                 peak[j] = peak[j].max(v[j] * xj[0]);
@@ -904,7 +908,7 @@ pub fn simulate_reference(
                 x[j] = motor_rk4(&d.motor, &d.gearbox, xj, v[j], [t0l[j], thl[j], t1l[j]], h);
                 if s + 1 == grid.substeps {
                     let xj = x[j];
-                    acc[j].point(0.5, xj[0], xj[1], v[j]);
+                    acc[j].point(0.5, xj[0], xj[1]);
                     shaft[j] += 0.5 * xj[0] * xj[1];
                     loadw[j] += 0.5 * t1l[j] * xj[1];
                     peak[j] = peak[j].max(v[j] * xj[0]);
@@ -1186,7 +1190,7 @@ pub fn simulate_coupled(
             let w = if s == 0 { 0.5 } else { 1.0 };
             for j in 0..n {
                 let om = drives[j].gearbox.ratio * st.qd[j];
-                acc[j].point(w, st.i[j], om, v[j]);
+                acc[j].point(w, st.i[j], om);
                 shaft[j] += w * st.i[j] * om;
                 peak[j] = peak[j].max(v[j] * st.i[j]);
                 res[j].max_current_a = res[j].max_current_a.max(st.i[j].abs());
@@ -1234,7 +1238,7 @@ pub fn simulate_coupled(
         }
         for j in 0..n {
             let om = drives[j].gearbox.ratio * st.qd[j];
-            acc[j].point(0.5, st.i[j], om, v[j]);
+            acc[j].point(0.5, st.i[j], om);
             shaft[j] += 0.5 * st.i[j] * om;
             peak[j] = peak[j].max(v[j] * st.i[j]);
             res[j].max_current_a = res[j].max_current_a.max(st.i[j].abs());
