@@ -2,34 +2,20 @@
 //! flags, many states from CSV, URDF export and re-import, exit codes.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
 use serde_json::Value;
+
+mod common;
+use common::{json, limbkit, stderr};
+
+fn tmp(tag: &str) -> PathBuf {
+    common::tmp("chain", tag)
+}
 
 const REFS: &str = include_str!(concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/../limbkit/tests/refs/serial_public.json"
 ));
-
-fn limbkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_limbkit"))
-        .args(args)
-        .output()
-        .expect("run limbkit")
-}
-
-fn json(o: &Output) -> Value {
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).expect("stdout is one JSON document")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn tmp(name: &str) -> PathBuf {
-    std::env::temp_dir().join(format!("limbkit-chain-{}-{name}", std::process::id()))
-}
 
 fn simple() -> Value {
     let r: Value = serde_json::from_str(REFS).unwrap();

@@ -1,28 +1,12 @@
 //! End-to-end tests of the `limbkit` binary: exit codes, messages, outputs.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
-fn limbkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_limbkit"))
-        .args(args)
-        .output()
-        .expect("run limbkit")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
+mod common;
+use common::{limbkit, stderr, stdout};
 
 fn tmp(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("limbkit-cli-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    let _ = std::fs::remove_file(&d);
-    d
+    common::tmp("cli", tag)
 }
 
 fn write_study(tag: &str, text: &str) -> PathBuf {

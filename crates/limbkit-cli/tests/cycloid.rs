@@ -1,23 +1,12 @@
 //! End-to-end tests of `limbkit cycloid design`: JSON shape, exit codes, exports.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
-fn limbkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_limbkit"))
-        .args(args)
-        .output()
-        .expect("run limbkit")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+mod common;
+use common::{limbkit, stderr};
 
 fn tmp(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("limbkit-cycloid-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    common::tmp("cycloid", tag)
 }
 
 const VALID: [&str; 10] = [

@@ -1,28 +1,12 @@
 //! End-to-end tests of `limbkit fourbar`: JSON shape, exit codes and messages, outputs.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
-fn limbkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_limbkit"))
-        .args(args)
-        .output()
-        .expect("run limbkit")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn json(o: &Output) -> serde_json::Value {
-    assert!(o.status.success(), "{}", stderr(o));
-    serde_json::from_slice(&o.stdout).expect("stdout is one JSON document")
-}
+mod common;
+use common::{json, limbkit, stderr};
 
 fn tmp(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("limbkit-fourbar-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    common::tmp("fourbar", tag)
 }
 
 #[test]

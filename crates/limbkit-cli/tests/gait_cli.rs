@@ -1,30 +1,19 @@
 //! End-to-end tests of `limbkit gait summarize`: JSON fields, outputs, exit codes, messages.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
+use std::process::Output;
+
+mod common;
+use common::{limbkit, stderr};
+
+fn tmp(tag: &str) -> PathBuf {
+    common::tmp("gait", tag)
+}
 
 const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/gait");
 
-fn limbkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_limbkit"))
-        .args(args)
-        .output()
-        .expect("run limbkit")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
 fn data(rel: &str) -> String {
     format!("{DATA}/{rel}")
-}
-
-fn tmp(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("limbkit-gait-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    let _ = std::fs::remove_file(&d);
-    d
 }
 
 fn write(tag: &str, name: &str, bytes: &[u8]) -> String {

@@ -2,24 +2,18 @@
 //! the study file, output files, exit codes.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-fn limbkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_limbkit"))
-        .args(args)
-        .output()
-        .expect("run limbkit")
+mod common;
+use common::limbkit;
+
+fn tmp(tag: &str) -> PathBuf {
+    let d = common::tmp("knee", tag);
+    std::fs::create_dir_all(&d).unwrap();
+    d
 }
 
 fn text(b: &[u8]) -> String {
     String::from_utf8_lossy(b).into_owned()
-}
-
-fn tmp(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("limbkit-knee-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 fn default_study() -> String {

@@ -1,28 +1,12 @@
 //! End-to-end tests of `limbkit leg simulate|optimize`: JSON shape, outputs, exit codes.
 
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
-fn limbkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_limbkit"))
-        .args(args)
-        .output()
-        .expect("run limbkit")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
+mod common;
+use common::{limbkit, parse_json, stderr, stdout};
 
 fn tmp(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("limbkit-leg-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    let _ = std::fs::remove_file(&d);
-    d
+    common::tmp("leg", tag)
 }
 
 fn default_study() -> String {
@@ -37,10 +21,6 @@ fn study_file(tag: &str, from: &str, to: &str) -> PathBuf {
     let p = tmp(tag).with_extension("toml");
     std::fs::write(&p, text.replace(from, to)).unwrap();
     p
-}
-
-fn json(o: &Output) -> serde_json::Value {
-    serde_json::from_slice(&o.stdout).expect("stdout is one JSON document")
 }
 
 fn sorted_keys(v: &serde_json::Value) -> Vec<String> {
@@ -59,7 +39,7 @@ fn sorted(a: &[&str]) -> Vec<String> {
 fn simulate_json_and_table() {
     let o = limbkit(&["leg", "simulate", "--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let v = json(&o);
+    let v = parse_json(&o);
     assert_eq!(
         sorted_keys(&v),
         sorted(&[
@@ -87,7 +67,7 @@ fn simulate_json_and_table() {
         "json",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let v = json(&o);
+    let v = parse_json(&o);
     assert_eq!(
         v["design"]["masses_kg"],
         serde_json::json!([3.028, 1.287, 1.287])
@@ -132,7 +112,7 @@ fn printed_motor_and_coupled_mode() {
         "json",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let v = json(&o);
+    let v = parse_json(&o);
     assert_eq!(v["status"], "diverged");
     assert!(v["total_energy_j"].is_null() && v["battery"].is_null());
     assert!(!stdout(&o).contains("NaN"));
@@ -141,8 +121,8 @@ fn printed_motor_and_coupled_mode() {
     assert!(stdout(&o).contains("DIVERGED"), "{}", stdout(&o));
     let o = limbkit(&["leg", "simulate", "--mode", "coupled", "--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(json(&o)["mode"], "coupled");
-    assert_eq!(json(&o)["status"], "ok");
+    assert_eq!(parse_json(&o)["mode"], "coupled");
+    assert_eq!(parse_json(&o)["status"], "ok");
 }
 
 #[test]
@@ -157,7 +137,7 @@ fn optimize_json_and_outputs() {
         dir.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let v = json(&o);
+    let v = parse_json(&o);
     assert_eq!(
         sorted_keys(&v),
         sorted(&["pso", "exhaustive", "table6", "table7"])
@@ -228,7 +208,7 @@ fn bad_input_exits_2() {
     let p = study_file("unstable", "kp = 400 ", "kp = 50000 ");
     let o = limbkit(&["leg", "simulate", p.to_str().unwrap(), "--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    assert_eq!(json(&o)["status"], "diverged");
+    assert_eq!(parse_json(&o)["status"], "diverged");
 }
 
 #[test]
@@ -260,7 +240,7 @@ fn study_with_relative_table_files() {
     std::fs::write(&p, text).unwrap();
     let o = limbkit(&["leg", "optimize", p.to_str().unwrap(), "--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let v = json(&o);
+    let v = parse_json(&o);
     assert_eq!(
         v["table6"][0]["infill_pct"],
         serde_json::json!([40.0, 40.0])
