@@ -970,43 +970,6 @@ pub(crate) fn feedforward_ld(ff: Feedforward, d: &DriveSpec, qd: f64, qdd: f64, 
     }
 }
 
-/// Solves `A x = b` for symmetric positive definite `A` (row-major n × n, overwritten).
-fn spd_solve(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
-    for j in 0..n {
-        let mut d = a[j * n + j];
-        for k in 0..j {
-            d -= a[j * n + k] * a[j * n + k];
-        }
-        if !(d.is_finite() && d > 0.0) {
-            return false;
-        }
-        let d = d.sqrt();
-        a[j * n + j] = d;
-        for i in j + 1..n {
-            let mut s = a[i * n + j];
-            for k in 0..j {
-                s -= a[i * n + k] * a[j * n + k];
-            }
-            a[i * n + j] = s / d;
-        }
-    }
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= a[i * n + k] * b[k];
-        }
-        b[i] = s / a[i * n + i];
-    }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in i + 1..n {
-            s -= a[k * n + i] * b[k];
-        }
-        b[i] = s / a[i * n + i];
-    }
-    true
-}
-
 /// State of the coupled system: current, joint angle and joint speed per joint.
 #[derive(Clone, Copy)]
 struct Coupled {
@@ -1071,7 +1034,7 @@ pub fn simulate_coupled(
             d.q[j] = s.qd[j];
         }
         let mut mcopy = m;
-        if !spd_solve(&mut mcopy[..n * n], n, &mut rhs[..n]) {
+        if crate::chain::dynamics::cholesky_solve(&mut mcopy[..n * n], n, &mut rhs[..n]).is_err() {
             return None;
         }
         d.qd[..n].copy_from_slice(&rhs[..n]);

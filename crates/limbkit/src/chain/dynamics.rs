@@ -488,8 +488,9 @@ impl Chain {
 }
 
 /// Solves `A x = b` in place for symmetric positive definite `A` (row-major n × n, overwritten
-/// by its Cholesky factor); `b` becomes `x`.
-fn cholesky_solve(a: &mut [f64], n: usize, b: &mut [f64]) -> Result<(), ChainError> {
+/// by its Cholesky factor); `b` becomes `x`. A pivot that is not finite or below 1e-14 of the
+/// largest diagonal entry is a singular matrix. Allocates nothing.
+pub(crate) fn cholesky_solve(a: &mut [f64], n: usize, b: &mut [f64]) -> Result<(), ChainError> {
     let scale = (0..n).map(|i| a[i * n + i].abs()).fold(0.0, f64::max);
     for j in 0..n {
         let mut d = a[j * n + j];
