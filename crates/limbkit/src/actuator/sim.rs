@@ -784,6 +784,34 @@ fn diverged_reason(e: f64, settings: &SimSettings) -> String {
     }
 }
 
+/// What the plain simulators share: checked drives, the time grid, the mass-scaled chain and
+/// one PID per joint.
+fn prepare(
+    chain: &Chain,
+    trajectory: &Trajectory,
+    drives: &[DriveSpec],
+    scale: &[f64],
+    settings: &SimSettings,
+) -> Result<(Grid, Chain, Vec<DiscretePid>), ActuatorError> {
+    check_drives(chain, drives)?;
+    let grid = Grid::new(trajectory, settings)?;
+    let c = chain
+        .with_mass_scale(scale)
+        .map_err(|e| param("mass scale", format!("{scale:?}"), &e.to_string()))?;
+    let pids = drives
+        .iter()
+        .map(|d| {
+            DiscretePid::new(
+                d.gains,
+                grid.ts,
+                d.motor.supply_voltage_v,
+                settings.derivative_filter_s,
+            )
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((grid, c, pids))
+}
+
 fn check_drives(chain: &Chain, drives: &[DriveSpec]) -> Result<(), ActuatorError> {
     if drives.len() != chain.dof() {
         return Err(param(
@@ -818,23 +846,8 @@ pub fn simulate_reference(
     scale: &[f64],
     settings: &SimSettings,
 ) -> Result<SimOutcome, ActuatorError> {
-    check_drives(chain, drives)?;
-    let grid = Grid::new(trajectory, settings)?;
+    let (grid, c, mut pids) = prepare(chain, trajectory, drives, scale, settings)?;
     let n = chain.dof();
-    let c = chain
-        .with_mass_scale(scale)
-        .map_err(|e| param("mass scale", format!("{scale:?}"), &e.to_string()))?;
-    let mut pids = drives
-        .iter()
-        .map(|d| {
-            DiscretePid::new(
-                d.gains,
-                grid.ts,
-                d.motor.supply_voltage_v,
-                settings.derivative_filter_s,
-            )
-        })
-        .collect::<Result<Vec<_>, _>>()?;
     let (mut q, mut qd, mut qdd, mut tau) =
         (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut load_at = |t: f64, out: &mut [f64]| {
@@ -991,23 +1004,8 @@ pub fn simulate_coupled(
     settings: &SimSettings,
     trace: bool,
 ) -> Result<SimOutcome, ActuatorError> {
-    check_drives(chain, drives)?;
-    let grid = Grid::new(trajectory, settings)?;
+    let (grid, c, mut pids) = prepare(chain, trajectory, drives, scale, settings)?;
     let n = chain.dof();
-    let c = chain
-        .with_mass_scale(scale)
-        .map_err(|e| param("mass scale", format!("{scale:?}"), &e.to_string()))?;
-    let mut pids = drives
-        .iter()
-        .map(|d| {
-            DiscretePid::new(
-                d.gains,
-                grid.ts,
-                d.motor.supply_voltage_v,
-                settings.derivative_filter_s,
-            )
-        })
-        .collect::<Result<Vec<_>, _>>()?;
     let zero = [0.0; MAX_DOF];
     // Derivatives of the coupled state for held voltages `v`; also the joint load (M q̈ + b).
     let deriv = |s: &Coupled, v: &[f64; MAX_DOF], load: &mut [f64; MAX_DOF]| -> Option<Coupled> {

@@ -51,13 +51,7 @@ impl Chain {
         let mut wd = Vector3::zeros();
         let mut vd = -g;
         for (i, b) in self.bodies.iter().enumerate() {
-            let (c, s, p) = match b.kind {
-                JointKind::Revolute => {
-                    let (s, c) = q[i].sin_cos();
-                    (c, s, b.pos)
-                }
-                JointKind::Prismatic => (1.0, 0.0, b.pos + b.rot.column(2) * q[i]),
-            };
+            let (c, s, p) = b.motion(q[i]);
             // Parent quantities in the rotated (pre-motion) joint frame, then about z.
             let a = wd.cross(&p) + w.cross(&w.cross(&p)) + vd;
             let wp = rzt(c, s, &b.orot.tmul(&w));
@@ -117,13 +111,7 @@ impl Chain {
         let mut wd = Vector3::zeros();
         let mut vd = -g;
         for (i, b) in self.bodies.iter().enumerate() {
-            let (c, s, p) = match b.kind {
-                JointKind::Revolute => {
-                    let (s, c) = q[i].sin_cos();
-                    (c, s, b.pos)
-                }
-                JointKind::Prismatic => (1.0, 0.0, b.pos + b.rot.column(2) * q[i]),
-            };
+            let (c, s, p) = b.motion(q[i]);
             let a = wd.cross(&p) + w.cross(&w.cross(&p)) + vd;
             let wp = rzt(c, s, &b.orot.tmul(&w));
             let wdp = rzt(c, s, &b.orot.tmul(&wd));

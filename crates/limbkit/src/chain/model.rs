@@ -332,6 +332,20 @@ impl Body {
         Transform::new(self.rot, self.pos)
     }
 
+    /// The joint at `qi` (rad or m) as the dynamics use it: `(cos, sin)` of the rotation about
+    /// z (`(1, 0)` for a prismatic joint) and the origin of `M_i` in `M_{i−1}` before that
+    /// rotation (m; a prismatic joint slides it along the origin's z axis).
+    #[inline(always)]
+    pub(crate) fn motion(&self, qi: f64) -> (f64, f64, Vector3<f64>) {
+        match self.kind {
+            JointKind::Revolute => {
+                let (s, c) = qi.sin_cos();
+                (c, s, self.pos)
+            }
+            JointKind::Prismatic => (1.0, 0.0, self.pos + self.rot.column(2) * qi),
+        }
+    }
+
     /// Link mass properties in `M_i`.
     pub(crate) fn inertial(&self) -> Inertial {
         Inertial {

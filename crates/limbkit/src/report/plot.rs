@@ -430,15 +430,7 @@ impl Figure {
             let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
             self.draw(root)?;
         }
-        let mut png_bytes = Vec::new();
-        {
-            let mut enc = png::Encoder::new(&mut png_bytes, w, h);
-            enc.set_color(png::ColorType::Rgb);
-            enc.set_depth(png::BitDepth::Eight);
-            let mut writer = enc.write_header().map_err(|e| self.err(e))?;
-            writer.write_image_data(&rgb).map_err(|e| self.err(e))?;
-        }
-        Ok(png_bytes)
+        encode_png(&rgb, w, h).map_err(|e| self.err(e))
     }
 }
 
@@ -525,7 +517,8 @@ impl Stack {
     }
 }
 
-fn encode_png(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, png::EncodingError> {
+/// Encodes an 8-bit RGB buffer of `w` × `h` pixels as PNG (every PNG limbkit writes).
+pub(crate) fn encode_png(rgb: &[u8], w: u32, h: u32) -> Result<Vec<u8>, png::EncodingError> {
     let mut png_bytes = Vec::new();
     {
         let mut enc = png::Encoder::new(&mut png_bytes, w, h);

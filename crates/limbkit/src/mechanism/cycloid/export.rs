@@ -720,15 +720,20 @@ where
     let x0 = 1290;
     let x1 = w - 36;
     let mut y = 120;
-    root.draw_text("DESIGN DATA (mm)", &font(19, ink, left), (x0, y))
+    // A section heading with a rule under it; moves `y` below the rule.
+    let heading = |title: &str, y: &mut i32| -> Result<(), String> {
+        root.draw_text(title, &font(19, ink, left), (x0, *y))
+            .map_err(e)?;
+        *y += 14;
+        root.draw(&PathElement::new(
+            vec![(x0, *y), (x1, *y)],
+            ink.stroke_width(1),
+        ))
         .map_err(e)?;
-    y += 14;
-    root.draw(&PathElement::new(
-        vec![(x0, y), (x1, y)],
-        ink.stroke_width(1),
-    ))
-    .map_err(e)?;
-    y += 16;
+        *y += 16;
+        Ok(())
+    };
+    heading("DESIGN DATA (mm)", &mut y)?;
     let ok = |b: bool| if b { "✓" } else { "✗" };
     let rows: Vec<(String, String)> = vec![
         ("lobes n / ring pins N".into(), format!("{n} / {big_n}")),
@@ -799,15 +804,7 @@ where
         y += 24;
     }
     y += 12;
-    root.draw_text("FINDINGS", &font(19, ink, left), (x0, y))
-        .map_err(e)?;
-    y += 14;
-    root.draw(&PathElement::new(
-        vec![(x0, y), (x1, y)],
-        ink.stroke_width(1),
-    ))
-    .map_err(e)?;
-    y += 16;
+    heading("FINDINGS", &mut y)?;
     if v.findings.is_empty() {
         root.draw_text("none: every check passes", &font(15, green, left), (x0, y))
             .map_err(e)?;
@@ -840,15 +837,7 @@ where
         y += 20;
     }
     y += 12;
-    root.draw_text("NOTES", &font(19, ink, left), (x0, y))
-        .map_err(e)?;
-    y += 14;
-    root.draw(&PathElement::new(
-        vec![(x0, y), (x1, y)],
-        ink.stroke_width(1),
-    ))
-    .map_err(e)?;
-    y += 16;
+    heading("NOTES", &mut y)?;
     let pair = match disc.second_disc_same_part_rotation() {
         Some(g) => format!(
             "an identical part turned {:.2}° about its centre",
@@ -978,17 +967,7 @@ pub fn drawing_png(disc: &CycloidDisc, v: &Validation) -> Result<Vec<u8>, Cycloi
         let root = BitMapBackend::with_buffer(&mut rgb, DRAWING_SIZE).into_drawing_area();
         draw(&root, disc, v).map_err(fail)?;
     }
-    let mut png_bytes = Vec::new();
-    {
-        let mut enc = png::Encoder::new(&mut png_bytes, w, h);
-        enc.set_color(png::ColorType::Rgb);
-        enc.set_depth(png::BitDepth::Eight);
-        let mut writer = enc.write_header().map_err(|x| fail(x.to_string()))?;
-        writer
-            .write_image_data(&rgb)
-            .map_err(|x| fail(x.to_string()))?;
-    }
-    Ok(png_bytes)
+    crate::report::plot::encode_png(&rgb, w, h).map_err(|x| fail(x.to_string()))
 }
 
 #[cfg(test)]

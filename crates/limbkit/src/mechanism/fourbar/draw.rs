@@ -108,15 +108,7 @@ impl LinkageDrawing {
             let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
             self.draw(root)?;
         }
-        let mut bytes = Vec::new();
-        {
-            let mut enc = png::Encoder::new(&mut bytes, w, h);
-            enc.set_color(png::ColorType::Rgb);
-            enc.set_depth(png::BitDepth::Eight);
-            let mut wr = enc.write_header().map_err(|e| self.err(e))?;
-            wr.write_image_data(&rgb).map_err(|e| self.err(e))?;
-        }
-        Ok(bytes)
+        crate::report::plot::encode_png(&rgb, w, h).map_err(|e| self.err(e))
     }
 
     fn err(&self, e: impl ToString) -> PlotError {

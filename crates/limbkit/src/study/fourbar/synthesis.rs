@@ -208,6 +208,42 @@ pub struct Setup {
     pub seed: u64,
 }
 
+/// Checks the six variable bounds (SI, in the order of [`VARIABLE_NAMES`]: lo ≤ hi, finite,
+/// link lengths positive) and builds the optimizer of `pso` (Clerc–Kennedy constriction with
+/// its swarm size and generations). `prefix` is the study-file path of the `bounds` and `pso`
+/// tables, for the error messages (`""` or `"fourbar."`).
+pub(crate) fn checked_optimizer(
+    bounds: &[(f64, f64); 6],
+    pso: &PsoSpec,
+    prefix: &str,
+) -> Result<Pso, Error> {
+    for (k, (lo, hi)) in bounds.iter().enumerate() {
+        let field = format!("{prefix}bounds.{}", VARIABLE_NAMES[k]);
+        if !(lo.is_finite() && hi.is_finite()) || lo > hi {
+            return Err(InvalidInput::new(field, format!("[{lo}, {hi}]"), "needs lo <= hi").into());
+        }
+        if k < 4 && *lo <= 0.0 {
+            return Err(InvalidInput::new(
+                field,
+                format!("{lo} m"),
+                "link lengths must be positive",
+            )
+            .into());
+        }
+    }
+    if pso.repeats == 0 {
+        return Err(
+            InvalidInput::new(format!("{prefix}pso.repeats"), 0, "give at least one run").into(),
+        );
+    }
+    Pso::clerc_kennedy()
+        .to_builder()
+        .particles(pso.particles)
+        .generations(pso.generations)
+        .build()
+        .map_err(|e| InvalidInput::new(format!("{prefix}pso"), "", e.to_string()).into())
+}
+
 /// Resolves a study: target from the gait module, demand, bounds, optimizer.
 ///
 /// # Errors
@@ -244,29 +280,7 @@ pub fn setup(study: &SynthesisStudy) -> Result<Setup, Error> {
         b.theta0.si(),
         b.phase0.si(),
     ];
-    for (k, (lo, hi)) in bounds.iter().enumerate() {
-        let field = format!("bounds.{}", VARIABLE_NAMES[k]);
-        if !(lo.is_finite() && hi.is_finite()) || lo > hi {
-            return Err(InvalidInput::new(field, format!("[{lo}, {hi}]"), "needs lo <= hi").into());
-        }
-        if k < 4 && *lo <= 0.0 {
-            return Err(InvalidInput::new(
-                field,
-                format!("{lo} m"),
-                "link lengths must be positive",
-            )
-            .into());
-        }
-    }
-    if study.pso.repeats == 0 {
-        return Err(InvalidInput::new("pso.repeats", 0, "give at least one run").into());
-    }
-    let pso = Pso::clerc_kennedy()
-        .to_builder()
-        .particles(study.pso.particles)
-        .generations(study.pso.generations)
-        .build()
-        .map_err(|e| InvalidInput::new("pso", "", e.to_string()))?;
+    let pso = checked_optimizer(&bounds, &study.pso, "")?;
     let evaluator = Evaluator::new(SynthesisSpec {
         target,
         objective: study.objective.kind,

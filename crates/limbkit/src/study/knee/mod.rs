@@ -50,10 +50,8 @@ use crate::mechanism::drivetrain::{
 };
 use crate::mechanism::fourbar::synthesis::{
     CrankDirection, Evaluator, GrashofRequirement, KneeTarget, Objective, SynthesisSpec,
-    VARIABLE_NAMES,
 };
 use crate::mechanism::fourbar::{Branch, Flexion, FourBar, KneeLink, KneeLinkage, KneeMap};
-use crate::optimize::Pso;
 use crate::progress::Progress;
 use crate::units::{Angle, AngularSpeed, Ratio, Torque};
 
@@ -726,29 +724,7 @@ pub fn run(
         bound_si(&b.theta0),
         bound_si(&b.phase0),
     ];
-    for (k, (lo, hi)) in bounds.iter().enumerate() {
-        let field = format!("fourbar.bounds.{}", VARIABLE_NAMES[k]);
-        if !(lo.is_finite() && hi.is_finite()) || lo > hi {
-            return Err(InvalidInput::new(field, format!("[{lo}, {hi}]"), "needs lo <= hi").into());
-        }
-        if k < 4 && *lo <= 0.0 {
-            return Err(InvalidInput::new(
-                field,
-                format!("{lo} m"),
-                "link lengths must be positive",
-            )
-            .into());
-        }
-    }
-    if f.pso.repeats == 0 {
-        return Err(InvalidInput::new("fourbar.pso.repeats", 0, "give at least one run").into());
-    }
-    let pso = Pso::clerc_kennedy()
-        .to_builder()
-        .particles(f.pso.particles)
-        .generations(f.pso.generations)
-        .build()
-        .map_err(|e| InvalidInput::new("fourbar.pso", "", e.to_string()))?;
+    let pso = syn::checked_optimizer(&bounds, &f.pso, "fourbar.")?;
     let spec = SynthesisSpec {
         target: target.clone(),
         objective: f.objective,
