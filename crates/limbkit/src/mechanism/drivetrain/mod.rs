@@ -27,12 +27,19 @@
 //! gait cycle (margins per gait phase, the worst point, a can-it-walk verdict and the RMS motor
 //! torque against the continuous rating).
 //!
+//! Along a crank schedule ([`crate::mechanism::fourbar::schedule`]) the drive is followed to the
+//! motor's terminals: [`dynamics`] ([`drive_cycle`]: motor speed, torque with inertia and
+//! friction, current, voltage, powers and the energy balance over a stride) and [`envelope`]
+//! (torque, current, voltage and speed against their limits, margins per gait phase).
+//!
 //! Files: [`chain`] (the stages and [`Drivetrain`]), [`motor`] ([`Motor`], [`TorqueSpeed`],
-//! [`Efficiency`]), [`check`] (the gait cycle), [`error`]. The paper's printed figures are in
+//! [`Efficiency`]), [`check`] (the gait cycle), [`dynamics`], [`envelope`], [`error`]. The paper's printed figures are in
 //! [`crate::papers::al_kouzbary_2022::drive`].
 
 pub mod chain;
 pub mod check;
+pub mod dynamics;
+pub mod envelope;
 pub mod error;
 pub mod motor;
 
@@ -41,5 +48,7 @@ pub use chain::{
     velocity_ratio_from_lever,
 };
 pub use check::{CycleCheck, CyclePoint, CycleSample, GaitPhase, PERRY_PHASES, Verdict};
+pub use dynamics::{DriveCycle, DriveMotor, Electrical, EnergyTerms, Friction, drive_cycle};
+pub use envelope::{CheckStatus, EnvelopeCheck, Limits, envelope};
 pub use error::DrivetrainError;
 pub use motor::{Efficiency, Motor, TorqueSpeed};
