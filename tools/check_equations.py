@@ -2,7 +2,7 @@
 """EQUATIONS.md check (run by tools/test-all).
 
 Fails when
-* a required tag (seed 000 Eqs 1-20, Tables 4-5; seed 001 Eqs 1-27, Appendix A, Tables 1-7)
+* a required tag (every `limbkit.*` row is checked too, none is required) (seed 000 Eqs 1-20, Tables 4-5; seed 001 Eqs 1-27, Appendix A, Tables 1-7)
   has no row;
 * a Rust path in the "implemented by" column names an item that does not exist: its first
   segment must be a top-level module of crates/limbkit/src and its last segment a `fn`,
@@ -63,7 +63,7 @@ def main():
     problems = []
     rows = {}
     for line in text.splitlines():
-        if not line.startswith("| `seed"):
+        if not (line.startswith("| `seed") or line.startswith("| `limbkit.")):
             continue
         cells = [c.strip() for c in line.strip().strip("|").split("|")]
         tag = cells[0].strip("`")

@@ -65,17 +65,75 @@ fn json_and_output_directory() {
     ]);
     assert!(o.status.success(), "{}", text(&o.stderr));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("one JSON document");
-    for k in ["gait", "cycloid", "chain", "synthesis", "design", "paper"] {
+    for k in [
+        "gait",
+        "cycloid",
+        "chain",
+        "synthesis",
+        "design",
+        "drive",
+        "paper",
+    ] {
         assert!(v.get(k).is_some(), "missing {k}");
     }
-    // 0.94 × 0.98 × 12 × 0.89 × 4 = 39.354 N·m at the crank (ERRATA.md, torque chain).
+    // The catalog motor's torque at the driver's 30 A: Kt 20.6 mN·m/A × 30 A = 0.618 N·m
+    // (below its 3.52 N·m stall torque), × 12 × 0.89 × 4 at the crank.
     let crank = v["chain"]["crank_torque_n_m"].as_f64().unwrap();
-    assert!((crank - 39.354).abs() < 5e-4);
+    assert!(
+        (crank - 0.0206 * 30.0 * 12.0 * 0.89 * 4.0).abs() < 1e-9,
+        "{crank}"
+    );
+    let d = &v["drive"];
+    assert_eq!(d["motor"]["id"], "maxon_ec4pole30_305014");
+    assert_eq!(d["motor_to_crank_ratio"], -48.0);
+    for k in ["reversals", "turns_per_stride", "rom_error_deg"] {
+        assert!(d["schedule"].get(k).is_some(), "schedule lacks {k}");
+    }
+    let row = &d["cycle"][0];
+    for k in [
+        "phase_pct",
+        "knee_target_deg",
+        "knee_deg",
+        "crank_rad",
+        "motor_rpm",
+        "motor_torque_nm",
+        "current_a",
+        "voltage_v",
+        "electrical_power_w",
+    ] {
+        assert!(row.get(k).is_some(), "cycle row lacks {k}");
+    }
+    for k in [
+        "walk_min",
+        "winding_max_c",
+        "winding_steady_c",
+        "minutes_to_limit",
+    ] {
+        assert!(d["thermal"].get(k).is_some(), "thermal lacks {k}");
+    }
+    for k in [
+        "electrical_j",
+        "copper_j",
+        "mechanical_j",
+        "regenerated_j",
+        "strides_per_charge",
+    ] {
+        assert!(d["energy"].get(k).is_some(), "energy lacks {k}");
+    }
+    for k in ["can_walk", "failed", "not_checked"] {
+        assert!(d["verdict"].get(k).is_some(), "verdict lacks {k}");
+    }
+    assert_eq!(d["thermal"]["walk_min"], 10.0);
     assert_eq!(v["paper"]["stance_pose_reachable"], false);
     for f in [
         "report.html",
         "summary.json",
         "cycle.csv",
+        "drive.csv",
+        "thermal.csv",
+        "crank_schedule.svg",
+        "motor_envelope.png",
+        "winding_temperature.svg",
         "knee_demand.png",
         "knee_torque_angle.svg",
         "linkage.png",
@@ -155,9 +213,28 @@ fn bad_input_exits_2() {
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("teeth"), "{}", text(&o.stderr));
     let nan = light_study(&dir, "nan.toml", |s| {
-        s.replace("peak_torque = \"0.94 N m\"", "peak_torque = \"nan N m\"")
+        s.replace(
+            "catalog = \"maxon_ec4pole30_305014\"",
+            "peak_torque = \"nan N m\"",
+        )
     });
     let o = limbkit(&["knee", "study", nan.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    // An unknown motor, an impossible walk: exit 2 naming the motor or the flag.
+    let light = light_study(&dir, "light.toml", |s| s);
+    let o = limbkit(&[
+        "knee",
+        "study",
+        light.to_str().unwrap(),
+        "--motor",
+        "nosuch",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("nosuch"), "{}", text(&o.stderr));
+    for walk in ["0min", "-3 min", "5 kg", "nan s"] {
+        let o = limbkit(&["knee", "study", light.to_str().unwrap(), "--walk", walk]);
+        assert_eq!(o.status.code(), Some(2), "{walk}: {}", text(&o.stderr));
+        assert!(text(&o.stderr).contains("walk"), "{}", text(&o.stderr));
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }

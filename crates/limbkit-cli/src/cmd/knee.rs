@@ -6,8 +6,11 @@ use std::path::{Path, PathBuf};
 use clap::{Args, Subcommand};
 use limbkit::study::knee;
 
+use limbkit::units::{Dimension, Time};
+
 use crate::cli::common::{
-    Bar, CliError, Format, OutputArgs, print_table, read_input, relative_to_study, study_source,
+    Bar, CliError, Format, OutputArgs, print_table, quantity_flag, read_input, relative_to_study,
+    study_source,
 };
 
 /// Arguments of `limbkit knee`.
@@ -37,6 +40,13 @@ pub(crate) struct StudyArgs {
     /// Print the built-in study file and exit.
     #[arg(long)]
     pub print_default: bool,
+    /// Walk length the winding temperature is followed over (`10min`, `600 s`); overrides
+    /// `[drive] walk`.
+    #[arg(long, value_name = "TIME", allow_hyphen_values = true)]
+    pub walk: Option<String>,
+    /// A catalog motor (`limbkit motor list`); overrides `[motor]`.
+    #[arg(long, value_name = "NAME")]
+    pub motor: Option<String>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -58,7 +68,13 @@ fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
         return Ok(());
     }
     let src = study_source(args.study.as_deref(), "knee", knee::DEFAULT_STUDY)?;
-    let study = knee::load(&src)?;
+    let mut study = knee::load(&src)?;
+    if let Some(w) = &args.walk {
+        study.drive.walk = Time::from_si(quantity_flag("walk", w, Dimension::Time)?);
+    }
+    if let Some(m) = &args.motor {
+        study.motor = knee::MotorSection::catalog(m);
+    }
     let bytes = study
         .gait
         .file
@@ -81,6 +97,9 @@ fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
                 out.paper.check.verdict.summary
             );
             print_table(&out.summary_table());
+            println!("designed knee's drive ({}):", out.drive.motor.name);
+            print_table(&out.drive.envelope_table());
+            print_table(&out.drive.energy_table());
             print_table(&out.design_phase_table());
             for r in &out.design.check.reasons {
                 println!("designed knee: {r}");

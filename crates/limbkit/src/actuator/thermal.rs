@@ -1,4 +1,5 @@
-//! Two-node thermal model of a motor over a walk: winding ↔ housing ↔ ambient.
+//! Two-node thermal model of a motor over a walk: winding ↔ housing ↔ ambient
+//! (`limbkit.thermal.two_node`).
 //!
 //! ```text
 //! C_w dT_w/dt = P(t) − (T_w − T_h)/R_wh

@@ -19,9 +19,10 @@
 //!   [`Drivetrain::back_driving_efficiency`]). What is left out: with the shank on the coupler
 //!   the knee's instantaneous centre moves, and the joint force (the ground reaction carried by
 //!   the shank) does work through the coupler's translation; inverse dynamics about a fixed knee
-//!   centre does not give that force, so it is not counted.
+//!   centre does not give that force, so it is not counted (`limbkit.drive.load`).
 //! * **Motor torque** `τm = τ_L + (J_rotor + J_reducer)·αm + τ_c·sgn(ωm) + b·ωm` (Coulomb and
-//!   viscous friction from [`DriveMotor`]; each said where it comes from).
+//!   viscous friction from [`DriveMotor`]; each said where it comes from; `limbkit.drive.voltage`
+//!   with the electrical side below).
 //!
 //! ## Electrical
 //! `i = τm/Kt`, `u = R(T)·i + L·di/dt + Ke·ωm` with `Ke = Kt` (SI), `R(T) = R25·(1 + α(T − 25 °C))`.
@@ -38,7 +39,8 @@
 //! ends. `u·i = R i² + L i di/dt + Kt ωm i` and `Kt i ωm = (τ_L + Jαm + τ_f)ωm`, so electrical =
 //! copper + shaft + friction + Δkinetic + Δmagnetic up to the quadrature of the two stored
 //! terms (central difference + trapezoid telescopes exactly for the magnetic term over a full
-//! stride; the kinetic term is second order in the grid step): tested to 1e-6 relative.
+//! stride; the kinetic term is second order in the grid step): tested to 1e-6 relative
+//! (`limbkit.drive.energy`).
 
 use serde::Serialize;
 
@@ -410,7 +412,7 @@ pub fn drive_cycle(
         crank_rad: crank,
         crank_speed_rad_s: omega1,
     };
-    for j in 0..len {
+    for (j, &a1) in alpha1.iter().enumerate() {
         let th = c.crank_rad[j];
         let st = kl.state(th).ok_or_else(|| {
             invalid(
@@ -432,7 +434,7 @@ pub fn drive_cycle(
             return Err(invalid("knee moment (N m)", m, "must be finite"));
         }
         let wm = g_fixed * w1;
-        let am = g_fixed * alpha1[j];
+        let am = g_fixed * a1;
         let g = v / g_fixed;
         let knee_power = m * v * w1;
         let load = if knee_power >= 0.0 {

@@ -3,8 +3,8 @@
 //! against the bus voltage (equivalently the voltage-limited line `τ ≤ Kt (V_bus − Ke ω)/R`
 //! when `L di/dt` is small), speed against the maximum speed. Each check reports its margin
 //! `1 − |x|/limit` per gait phase and its worst point, and is *not checked*, naming the missing
-//! datasheet or driver values, when it cannot run. No equation of the papers is implemented
-//! here.
+//! datasheet or driver values, when it cannot run (`limbkit.drive.envelope`). No equation of the
+//! papers is implemented here.
 
 use serde::Serialize;
 

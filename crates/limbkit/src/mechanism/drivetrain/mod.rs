@@ -29,11 +29,11 @@
 //!
 //! Along a crank schedule ([`crate::mechanism::fourbar::schedule`]) the drive is followed to the
 //! motor's terminals: [`dynamics`] ([`drive_cycle`]: motor speed, torque with inertia and
-//! friction, current, voltage, powers and the energy balance over a stride) and [`envelope`]
+//! friction, current, voltage, powers and the energy balance over a stride) and [`envelope`](mod@envelope)
 //! (torque, current, voltage and speed against their limits, margins per gait phase).
 //!
 //! Files: [`chain`] (the stages and [`Drivetrain`]), [`motor`] ([`Motor`], [`TorqueSpeed`],
-//! [`Efficiency`]), [`check`] (the gait cycle), [`dynamics`], [`envelope`], [`error`]. The paper's printed figures are in
+//! [`Efficiency`]), [`check`] (the gait cycle), [`dynamics`], [`envelope`](mod@envelope), [`error`]. The paper's printed figures are in
 //! [`crate::papers::al_kouzbary_2022::drive`].
 
 pub mod chain;

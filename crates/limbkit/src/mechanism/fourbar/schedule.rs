@@ -1,5 +1,6 @@
 //! The crank schedule that makes the knee follow a gait: θ1(t) with knee(θ1(t)) = q(t), found
-//! by inverting the linkage (seed 000 Section 3.2 and Eq 20's intent, `seed000.eq20`).
+//! by inverting the linkage (seed 000 Section 3.2 and Eq 20's intent, `seed000.eq20`;
+//! `limbkit.schedule.inversion`).
 //!
 //! Seed 000's four-bar lets the motor keep turning one way while the knee flexes and extends:
 //! over one crank turn of a crank-rocker the knee angle K(θ1) rises from its minimum to its

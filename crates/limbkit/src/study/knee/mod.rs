@@ -2,6 +2,7 @@
 //! seed000.eq19, seed000.eq20, seed000.table4, seed000.table5).
 //!
 //! Files: [`spec`] (the study file, [`load`]), [`gait`] (the `[gait]` and `[demand]` sections),
+//! [`drive`] (the drive along the gait and the verdict), [`drive_report`] (its tables and plots),
 //! [`pipeline`] ([`run()`], the steps), [`outcome`] (what it returns), [`report`] (tables, figures, output
 //! files), [`rows`](mod@rows) (the reproduce rows).
 //!
@@ -19,19 +20,30 @@
 //! 4. **four-bar synthesis** ([`crate::study::fourbar::synthesize`]): PSO fit of the linkage to
 //!    the knee curve (Eq 20 made well-posed, ERRATA.md item 10) with the stance torque
 //!    constraint taken from the demand curve and the chain's crank torque;
-//! 5. **demand check** ([`crate::mechanism::drivetrain::check`]): the crank turns once per gait
-//!    cycle at constant speed (the synthesis's schedule), so at gait phase p the linkage is at
-//!    θ1(p) = φ0 ± 2π·p and the motor at the constant speed i·2π/T; the demand at p is compared
-//!    with what the chain can give there: margins per gait phase, the worst point, a verdict and
-//!    the RMS motor torque against the continuous rating;
-//! 6. **the paper's design** (Tables 4 and 5 with the paper's chain), evaluated the same way,
+//! 5. **the drive along the gait** ([`drive`]): the crank schedule by inversion
+//!    ([`crate::mechanism::fourbar::schedule`]: knee(θ1(t)) = target(t), the target clipped to
+//!    the linkage's swing), the motor along it with the study's catalog motor
+//!    ([`crate::mechanism::drivetrain::dynamics`]: virtual-work load, inertia, friction,
+//!    current, voltage, energy), the envelope (torque, current, voltage, speed against the
+//!    motor's and the `[driver]`'s limits, margins per gait phase), the winding temperature over
+//!    the `[drive] walk` ([`crate::actuator::thermal`]), energy per stride and per battery
+//!    charge; the demand check ([`crate::mechanism::drivetrain::check`]) at the gait samples
+//!    with the crank on that schedule; and the verdict ([`WalkVerdict`]): "can walk" only when
+//!    every check (disc, linkage, range of motion, torque, current, voltage, speed, heat) ran
+//!    and passed, else "cannot walk: …" and/or "not verified: …" naming the missing values;
+//! 6. **the paper's design** (Tables 4 and 5 with the paper's chain and its own motor, the
+//!    catalog's `al_kouzbary_2022_outrunner`), evaluated the same way,
 //!    with what fails: the cycloid is invalid (K1, undercut), the Eq 19 stance pose is not
 //!    reachable, the transmission angle falls below the limit;
 //! 7. **report** ([`KneeOutcome::outputs`]): `summary.json`, `report.html`, CSV series, plots
 //!    (linkage at several poses, knee torque against knee angle, demand against capability over
-//!    the gait cycle, the disc drawing) and CAD exports (`cycloid/disc.svg|dxf|stl`, exported
+//!    the gait cycle, the crank schedule, operating points over the motor's torque–speed
+//!    envelope, winding temperature over the walk, the disc drawing; `drive.csv`,
+//!    `thermal.csv`) and CAD exports (`cycloid/disc.svg|dxf|stl`, exported
 //!    only for a valid disc unless forced).
 
+pub mod drive;
+pub mod drive_report;
 pub mod gait;
 pub mod outcome;
 pub mod pipeline;
@@ -39,16 +51,16 @@ pub mod report;
 pub mod rows;
 pub mod spec;
 
+pub use drive::{DriveReport, NotChecked, WalkVerdict};
 pub use gait::{DemandSection, GaitInput, GaitSection, MomentChoice, MomentCurve};
 pub use outcome::{
-    ChainRecord, DesignCheck, DesignVerdict, GaitRecord, KneeOutcome, PaperDesign, RomPoint,
-    SynthesisSummary,
+    ChainRecord, DesignCheck, GaitRecord, KneeOutcome, PaperDesign, RomPoint, SynthesisSummary,
 };
 pub use pipeline::run;
 pub use rows::rows;
 pub use spec::{
-    BearingSection, BeltSection, CycloidSection, DEFAULT_STUDY, FourbarSection, KneeStudy,
-    MotorSection, ReportSection, load,
+    BearingSection, BeltSection, CycloidSection, DEFAULT_STUDY, DriveSection, DriverSection,
+    FourbarSection, KneeStudy, MotorSection, ReportSection, load,
 };
 
 #[cfg(test)]

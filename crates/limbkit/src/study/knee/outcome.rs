@@ -4,7 +4,8 @@
 
 use serde::Serialize;
 
-use crate::mechanism::drivetrain::{CycleCheck, Drivetrain, StageTorque, Verdict};
+use super::drive::{DriveReport, WalkVerdict};
+use crate::mechanism::drivetrain::{CycleCheck, Drivetrain, StageTorque};
 use crate::mechanism::fourbar::fit::{KneeTarget, SynthesisSpec};
 use crate::study::cycloid::{self as cyc, CycloidOutcome};
 use crate::study::fourbar::synthesize::{DesignRecord, SynthesisOutcome};
@@ -49,9 +50,10 @@ pub struct ChainRecord {
     pub fixed_ratio: f64,
     /// Driving efficiency of the whole chain (1).
     pub driving_efficiency: f64,
-    /// Crank speed of the schedule (rad/s, signed).
+    /// Crank speed of a crank turning once per stride at constant speed (rad/s, signed): the
+    /// `knee_curve_rms` objective's schedule, kept for reference.
     pub crank_speed_rad_s: f64,
-    /// Motor speed of the schedule (rad/s, signed).
+    /// Motor speed at that constant crank speed (rad/s, signed).
     pub motor_speed_rad_s: f64,
 }
 
@@ -64,75 +66,12 @@ pub struct DesignCheck {
     pub knee_deg: Vec<Option<f64>>,
     /// Knee torque capability and knee angle over a crank turn.
     pub rom: Vec<RomPoint>,
-    /// Demand against capability.
+    /// Demand against the chain's capability at the gait samples, the crank following the
+    /// schedule by inversion (the constant-speed schedule when the inversion failed).
     pub check: CycleCheck,
-    /// The verdict on the whole design (disc, linkage, drive).
-    pub verdict: DesignVerdict,
-}
-
-/// Whether a design can walk, all parts considered.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct DesignVerdict {
-    /// The disc is valid, the linkage meets every synthesis constraint and the drive meets the
-    /// demand at every sample within its continuous rating (when it has one).
-    pub walks: bool,
-    /// The drive's verdict alone.
-    pub drive: Verdict,
-    /// The cycloidal disc validates.
-    pub disc_valid: bool,
-    /// The synthesis constraints the linkage breaks (assembly, transmission angle, stance
-    /// torque, Grashof type).
-    pub broken_constraints: Vec<String>,
-    /// In words.
-    pub summary: String,
-}
-
-impl DesignVerdict {
-    /// The verdict on a design with a disc that is (or is not) `disc_valid`, the synthesis
-    /// record `d` and the drive's own verdict `drive`.
-    pub(super) fn new(disc_valid: bool, d: &DesignRecord, drive: Verdict) -> Self {
-        let broken: Vec<String> = d
-            .constraints
-            .iter()
-            .filter(|c| !c.met)
-            .map(|c| c.name.to_string())
-            .collect();
-        let walks = disc_valid && broken.is_empty() && drive == Verdict::Walks;
-        let mut why = Vec::new();
-        if !disc_valid {
-            why.push("the cycloidal disc is invalid".to_string());
-        }
-        if !broken.is_empty() {
-            why.push(format!(
-                "the linkage breaks the constraint(s) {}",
-                broken.join(", ")
-            ));
-        }
-        let drive_text = match drive {
-            Verdict::Walks => "the drive meets the demand over the whole cycle",
-            Verdict::NotContinuously => {
-                "the drive meets the peaks but not continuously (RMS motor torque above its rating)"
-            }
-            Verdict::CannotWalk => "the drive cannot meet the demand",
-        };
-        let summary = if walks {
-            format!(
-                "can walk: {drive_text}, the disc is valid and the linkage meets its constraints"
-            )
-        } else if drive == Verdict::CannotWalk {
-            why.insert(0, drive_text.to_string());
-            format!("cannot walk: {}", why.join("; "))
-        } else {
-            format!("fails its checks: {}; alone, {drive_text}", why.join("; "))
-        };
-        Self {
-            walks,
-            drive,
-            disc_valid,
-            broken_constraints: broken,
-            summary,
-        }
-    }
+    /// The verdict on the whole design: disc, linkage, range of motion, and the drive's torque,
+    /// current, voltage, speed and heat; "can walk" only when every check ran and passed.
+    pub verdict: WalkVerdict,
 }
 
 /// One point of the knee's capability over a crank turn.
@@ -157,6 +96,8 @@ pub struct PaperDesign {
     pub cycloid: cyc::ValidationSummary,
     /// Table 5 over the cycle with its best crank phase, the paper's chain.
     pub check: DesignCheck,
+    /// Table 5's drive along the gait with the paper's own motor and chain.
+    pub drive: DriveReport,
     /// Eq 19's stance pose θ2 = 0, θ3 = −π/2 closes the loop.
     pub stance_pose_reachable: bool,
     /// θ2 at the reachable θ3 = −π/2 (deg).
@@ -186,6 +127,9 @@ pub struct KneeOutcome {
     pub synthesis: SynthesisSummary,
     /// The designed knee over the cycle.
     pub design: DesignCheck,
+    /// The designed knee's drive along the gait (schedule, motor, envelope, heat, energy,
+    /// verdict).
+    pub drive: DriveReport,
     /// The paper's design.
     pub paper: PaperDesign,
     /// The four-bar synthesis study's full outcome (for its files under `fourbar/`).

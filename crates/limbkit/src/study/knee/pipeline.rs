@@ -5,13 +5,14 @@
 
 use std::f64::consts::{PI, TAU};
 
+use super::drive::{self, DriveInputs, DriveReport};
 use super::gait::{GaitInput, MomentCurve};
 use super::outcome::{
-    ChainRecord, DesignCheck, DesignVerdict, GaitRecord, KneeOutcome, PaperDesign, RomPoint,
-    SynthesisSummary,
+    ChainRecord, DesignCheck, GaitRecord, KneeOutcome, PaperDesign, RomPoint, SynthesisSummary,
 };
 use super::rows;
 use super::spec::KneeStudy;
+use crate::actuator::catalog::{MotorSpec, by_name};
 use crate::gait::builtin::DEFAULT_CYCLE_TIME_S;
 use crate::mechanism::cycloid::Severity;
 use crate::mechanism::drivetrain::check::{self, CycleSample, SamplePose};
@@ -29,6 +30,9 @@ use crate::study::fourbar::rows::reachable_stance_pose;
 use crate::study::fourbar::spec::{at_key, checked_optimizer};
 use crate::study::fourbar::synthesize::{self, DesignRecord, Setup, SynthesisOutcome, knee_target};
 use crate::units::Torque;
+
+/// The catalog name of seed 000's motor (only its 0.94 N·m peak torque is known).
+const PAPER_MOTOR: &str = "al_kouzbary_2022_outrunner";
 
 /// Runs the study; `gait_bytes` are the contents of `[gait] file`, if the study names one.
 ///
@@ -72,17 +76,25 @@ pub fn run(
     let f = &study.fourbar;
     let crank_speed = f.crank_direction.sign() * TAU / gait.cycle_time;
     let motor_speed = drive.dt.fixed_ratio() * crank_speed;
-    let (design, _) = check_design(
+    let motor_spec = study.motor.spec()?;
+    let ctx = DesignContext {
+        study,
+        spec: &spec,
+        load,
+        target: &gait.target,
+        cycle_time: gait.cycle_time,
+    };
+    let (design, drive_report, _) = check_design(
+        &ctx,
         drive.cycloid.validation.valid,
         &so.best,
-        &spec,
         &drive.dt,
-        load,
+        &motor_spec,
         motor_speed,
     )?;
 
     // 6. The paper's design.
-    let paper = paper_design(&so.table5, &spec, load, crank_speed)?;
+    let paper = paper_design(&ctx, &so.table5, crank_speed)?;
 
     let (kmin, kmax) = gait.target.range();
     let target_speed = gait
@@ -125,6 +137,7 @@ pub fn run(
             conventions: so.conventions.clone(),
         },
         design,
+        drive: drive_report,
         paper,
         synthesis_outcome: so,
         target: gait.target,
@@ -187,7 +200,9 @@ struct DriveStep {
 
 impl DriveStep {
     fn new(study: &KneeStudy) -> Result<Self, Error> {
-        let motor = study.motor.motor()?;
+        let motor = study
+            .motor
+            .motor(study.driver.current_limit.map(crate::units::Current::si))?;
         let mut cs = CycloidStudy {
             disc: study.cycloid.disc.clone(),
             load: None,
@@ -385,28 +400,92 @@ pub(super) fn knee_linkage(d: &DesignRecord, spec: &SynthesisSpec) -> Result<Kne
     Ok(KneeLinkage::new(fb, spec.branch, spec.knee)?.with_mu_min(spec.mu_min)?)
 }
 
-/// Design `d` with drive `dt` over the gait cycle `load`: demand against capability, the
-/// capability over a crank turn and the verdict (with a disc that is `disc_valid`).
+/// What every design is evaluated against: the study, the synthesis conventions, the demand
+/// and the target.
+struct DesignContext<'a> {
+    study: &'a KneeStudy,
+    spec: &'a SynthesisSpec,
+    load: CycleLoad<'a>,
+    target: &'a KneeTarget,
+    cycle_time: f64,
+}
+
+/// The cycle samples of the demand check with the crank on its schedule: motor speed and
+/// velocity ratio from the drive's grid at the gait samples.
+fn scheduled_samples(
+    grid: &crate::mechanism::drivetrain::DriveCycle,
+    load: CycleLoad<'_>,
+) -> Vec<CycleSample> {
+    let CycleLoad { moment, mass, n } = load;
+    (0..n)
+        .map(|k| {
+            let j = k * grid.substeps;
+            let p = k as f64 / n as f64;
+            CycleSample {
+                phase: p,
+                joint_torque_n_m: moment.at_phase(p) * mass,
+                motor_speed_rad_s: grid.motor_speed_rad_s[j],
+                pose: SamplePose::Linkage {
+                    velocity_ratio: grid.velocity_ratio[j],
+                },
+            }
+        })
+        .collect()
+}
+
+/// Design `d` with drive `dt` and motor `motor`: its drive along the gait (schedule by
+/// inversion, envelope, heat, energy), demand against capability at the gait samples, the
+/// capability over a crank turn and the verdict on everything (with a disc that is
+/// `disc_valid`). Without a schedule the demand check falls back on the constant-speed crank
+/// at `motor_speed` (rad/s).
 fn check_design(
+    ctx: &DesignContext<'_>,
     disc_valid: bool,
     d: &DesignRecord,
-    spec: &SynthesisSpec,
     dt: &Drivetrain,
-    load: CycleLoad<'_>,
+    motor: &MotorSpec,
     motor_speed: f64,
-) -> Result<(DesignCheck, KneeLinkage), Error> {
-    let kl = knee_linkage(d, spec)?;
-    let (samples, knee_deg) =
-        cycle_samples(&kl, d.phase0_rad, spec.crank_direction, load, motor_speed);
+) -> Result<(DesignCheck, DriveReport, KneeLinkage), Error> {
+    let kl = knee_linkage(d, ctx.spec)?;
+    let load = ctx.load;
+    let mut dr = drive::evaluate(&DriveInputs {
+        dt,
+        kl: &kl,
+        target: ctx.target,
+        cycle_time: ctx.cycle_time,
+        moment: load.moment,
+        mass: load.mass,
+        motor,
+        drive: &ctx.study.drive,
+        driver: &ctx.study.driver,
+        samples: load.n,
+        phases: &PERRY_PHASES,
+    })?;
+    let (samples, knee_deg) = match &dr.grid {
+        Some(g) => (
+            scheduled_samples(g, load),
+            dr.cycle.iter().map(|r| Some(r.knee_deg)).collect(),
+        ),
+        None => cycle_samples(
+            &kl,
+            d.phase0_rad,
+            ctx.spec.crank_direction,
+            load,
+            motor_speed,
+        ),
+    };
     let check = check::check(dt, &samples, &PERRY_PHASES)?;
+    let verdict = drive::design_verdict(disc_valid, d, &dr);
+    dr.verdict = verdict.clone();
     Ok((
         DesignCheck {
             design: d.clone(),
             knee_deg,
             rom: rom_points(&kl, dt)?,
-            verdict: DesignVerdict::new(disc_valid, d, check.verdict),
+            verdict,
             check,
         },
+        dr,
         kl,
     ))
 }
@@ -419,7 +498,9 @@ fn drivetrain(study: &KneeStudy, cycloid: &CycloidOutcome) -> Result<Drivetrain,
         .efficiency
         .map(|e| Efficiency::new(e.si(), "study file [belt] efficiency"));
     Ok(Drivetrain::new(
-        study.motor.motor()?,
+        study
+            .motor
+            .motor(study.driver.current_limit.map(crate::units::Current::si))?,
         vec![
             Stage::reducer(
                 "cycloid",
@@ -450,18 +531,25 @@ fn drivetrain(study: &KneeStudy, cycloid: &CycloidOutcome) -> Result<Drivetrain,
 
 /// Table 4 and Table 5 with the paper's chain, under the study's gait and demand.
 fn paper_design(
+    ctx: &DesignContext<'_>,
     table5: &DesignRecord,
-    spec: &SynthesisSpec,
-    load: CycleLoad<'_>,
     crank_speed: f64,
 ) -> Result<PaperDesign, Error> {
+    let (spec, load) = (ctx.spec, ctx.load);
     let internal = |e: Error| Error::Internal(format!("the paper's design: {e}"));
     let src = StudySource::builtin("cycloid", cyc::DEFAULT_STUDY);
     let t4 = cyc::run(&cyc::load(&src).map_err(internal)?).map_err(internal)?;
     let dt = Drivetrain::al_kouzbary_2022();
     let motor_speed = dt.fixed_ratio() * crank_speed;
-    let (check, kl) = check_design(t4.validation.valid, table5, spec, &dt, load, motor_speed)
-        .map_err(internal)?;
+    let outrunner = by_name(PAPER_MOTOR).map_err(|e| internal(e.into()))?;
+    let (check, drive, kl) = check_design(
+        ctx,
+        t4.validation.valid,
+        table5,
+        &dt,
+        &outrunner,
+        motor_speed,
+    )?;
     let CycleLoad { mass, n, .. } = load;
     let torques = rows::paper_knee_torques()?;
     let fb = kl.fourbar;
@@ -469,14 +557,19 @@ fn paper_design(
     let stance_theta2 = reach.map(|p| p.theta2.to_degrees());
     let reachable = stance_theta2.is_some_and(|t| t.abs() < 1e-6);
     let (mu_lo, mu_hi) = kl.mu_range();
-    let low = (0..n)
-        .filter(|&k| {
-            let p = k as f64 / n as f64;
-            kl.state(table5.phase0_rad + spec.crank_direction.sign() * TAU * p)
-                .is_some_and(|s| s.low_transmission)
-        })
+    // Along the crank's schedule when there is one, else the constant-speed crank.
+    let crank: Vec<f64> = if drive.cycle.is_empty() {
+        (0..n)
+            .map(|k| table5.phase0_rad + spec.crank_direction.sign() * TAU * k as f64 / n as f64)
+            .collect()
+    } else {
+        drive.cycle.iter().map(|r| r.crank_rad).collect()
+    };
+    let low = crank
+        .iter()
+        .filter(|&&t| kl.state(t).is_some_and(|s| s.low_transmission))
         .count() as f64
-        / n as f64
+        / crank.len().max(1) as f64
         * 100.0;
     let v = &t4.validation;
     let mut failures = Vec::new();
@@ -518,11 +611,12 @@ fn paper_design(
     ));
     if check.check.verdict != Verdict::Walks {
         failures.push(format!(
-            "over the gait cycle at {} kg the paper's chain and Table 5 (at its best crank phase): {}",
+            "over the gait cycle at {} kg the paper's chain and Table 5 (crank on its schedule): {}",
             fmt_num(mass, 4),
             check.check.verdict
         ));
     }
+    failures.push(format!("with the paper's motor: {}", check.verdict.summary));
     Ok(PaperDesign {
         cycloid: t4.validation.clone(),
         check,
@@ -533,5 +627,6 @@ fn paper_design(
         eq19_knee_torque_n_m: torques.eq19,
         virtual_work_knee_torque_n_m: torques.virtual_work,
         failures,
+        drive,
     })
 }

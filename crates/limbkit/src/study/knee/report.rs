@@ -664,6 +664,7 @@ impl KneeOutcome {
         set.add("chain.csv", self.chain_table().to_csv())?;
         set.add("paper.csv", self.paper_table().to_csv())?;
         let drawn = self.add_figures(&mut set)?;
+        let drive_section = self.drive_outputs(&mut set)?;
 
         let disc = self.cycloid.geometry();
         let checks = self.cycloid.checks();
@@ -690,6 +691,7 @@ impl KneeOutcome {
         .section(self.gait_section(&drawn)?)
         .section(self.chain_section())
         .section(self.linkage_section(drawn.linkage_svg, drawn.table5_svg))
+        .section(drive_section)
         .section(self.capability_section(drawn.demand_svg, &drawn.torque_angle)?)
         .section(self.cycloid_section(cad_note, disc_svg))
         .section(self.paper_section())
@@ -740,7 +742,7 @@ impl KneeOutcome {
             "Designed knee: {}. The paper's design (Tables 4 and 5 with its chain): {}.",
             self.design.verdict.summary, self.paper.check.verdict.summary
         );
-        let mut reasons = Section::new(if self.design.verdict.walks {
+        let mut reasons = Section::new(if self.design.verdict.can_walk {
             "Verdict: the designed knee can walk"
         } else {
             "Verdict: the designed knee cannot walk as specified"

@@ -5,9 +5,11 @@
 use serde::{Deserialize, Serialize};
 
 use super::gait::{DemandSection, GaitSection};
+use crate::actuator::catalog::{Field, MotorSpec, by_name};
 use crate::config::parse_toml;
 use crate::error::InvalidInput;
 use crate::mechanism::cycloid::EfficiencyModel;
+use crate::mechanism::drivetrain::Friction;
 use crate::mechanism::drivetrain::{Efficiency, Motor, TorqueSpeed};
 use crate::mechanism::fourbar::fit::{CrankDirection, GrashofRequirement, Objective};
 use crate::mechanism::fourbar::{Branch, Flexion, KneeLink};
@@ -15,7 +17,9 @@ use crate::study::StudySource;
 use crate::study::cycloid::{DiscSection, MaterialSpec};
 use crate::study::error::Error;
 use crate::study::fourbar::spec::{BoundsSpec, PsoSpec};
-use crate::units::{Angle, AngularSpeed, Ratio, Torque};
+use crate::units::{
+    Angle, AngularSpeed, Current, Energy, Inertia, Ratio, Temperature, Time, Torque, Voltage,
+};
 
 /// The embedded default: seed 000's knee with the corrected cycloid, on the Schwartz 2008
 /// free-speed knee curve and a 120 kg user.
@@ -25,41 +29,124 @@ fn unit_ratio() -> Ratio {
     Ratio::from_si(1.0)
 }
 
-/// `[motor]`.
+/// `[motor]`: a catalog motor (`catalog = "maxon_ec4pole30_305014"`, see `limbkit motor list`)
+/// or, as before the catalog, a peak torque with an optional torque–speed line and continuous
+/// rating (then the drive knows only these values and its verdict says what it could not
+/// check).
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct MotorSection {
-    /// Name for reports.
+    /// A built-in motor ([`crate::actuator::catalog::by_name`]).
+    #[serde(default)]
+    pub catalog: Option<String>,
+    /// Name for reports (default: the catalog motor's name, else `motor`).
     #[serde(default)]
     pub name: Option<String>,
-    /// Peak torque (the paper's 0.94 N·m); with a no-load speed, the current limit.
-    pub peak_torque: Torque,
+    /// Peak torque (the paper's 0.94 N·m); with a no-load speed, the current limit. Default
+    /// for a catalog motor: its torque limit (peak torque, Kt × peak current, else stall).
+    #[serde(default)]
+    pub peak_torque: Option<Torque>,
     /// Factor the chain applies to the motor torque (default 1: the torques are shaft torques;
     /// the paper uses 0.98).
     #[serde(default = "unit_ratio")]
     pub efficiency: Ratio,
-    /// No-load speed: with it the motor follows a torque–speed line.
+    /// No-load speed: with it the motor follows a torque–speed line (default for a catalog
+    /// motor: its datasheet value).
     #[serde(default)]
     pub no_load_speed: Option<AngularSpeed>,
-    /// Stall torque of the line (default: the peak torque).
+    /// Stall torque of the line (default: the peak torque, or the datasheet's).
     #[serde(default)]
     pub stall_torque: Option<Torque>,
-    /// Continuous (thermal) torque rating.
+    /// Continuous (thermal) torque rating (default for a catalog motor: its datasheet value).
     #[serde(default)]
     pub continuous_torque: Option<Torque>,
 }
 
 impl MotorSection {
-    /// The motor.
+    /// The section naming catalog motor `name` and nothing else.
+    pub fn catalog(name: &str) -> Self {
+        Self {
+            catalog: Some(name.to_string()),
+            name: None,
+            peak_torque: None,
+            efficiency: unit_ratio(),
+            no_load_speed: None,
+            stall_torque: None,
+            continuous_torque: None,
+        }
+    }
+
+    /// The motor's datasheet: the catalog motor, or one holding only this section's values.
     ///
     /// # Errors
-    /// [`Error::Invalid`] for a stall torque without a no-load speed.
-    pub fn motor(&self) -> Result<Motor, Error> {
-        let torque_speed = match (self.no_load_speed, self.stall_torque) {
-            (None, None) => TorqueSpeed::Peak {
-                torque_n_m: self.peak_torque.si(),
-            },
-            (None, Some(_)) => {
+    /// [`Error::Motor`] for an unknown catalog name; [`Error::Invalid`] for neither `catalog`
+    /// nor `peak_torque`.
+    pub fn spec(&self) -> Result<MotorSpec, Error> {
+        if let Some(name) = &self.catalog {
+            return Ok(by_name(name)?);
+        }
+        let Some(peak) = self.peak_torque else {
+            return Err(InvalidInput::new(
+                "motor",
+                "(no catalog, no peak_torque)",
+                "name a catalog motor (motor.catalog, see `limbkit motor list`) or give motor.peak_torque",
+            )
+            .into());
+        };
+        let mut text = format!(
+            "name = {:?}\nkind = \"brushless\"\n[source]\ndocument = \"the study file's [motor] section\"\nedition = \"as given\"\n[values]\npeak_torque = \"{} N m\"\n",
+            self.name.clone().unwrap_or_else(|| "motor".into()),
+            peak.si()
+        );
+        if let Some(w) = self.no_load_speed {
+            text.push_str(&format!("no_load_speed = \"{} rad/s\"\n", w.si()));
+        }
+        if let Some(t) = self.stall_torque {
+            text.push_str(&format!("stall_torque = \"{} N m\"\n", t.si()));
+        }
+        if let Some(t) = self.continuous_torque {
+            text.push_str(&format!("continuous_torque = \"{} N m\"\n", t.si()));
+        }
+        Ok(MotorSpec::from_toml(&text, "study file [motor]")?)
+    }
+
+    /// The chain's motor model (peak torque, torque–speed line, continuous rating). A catalog
+    /// motor's peak torque is its torque limit, capped at `Kt` × the driver's current limit
+    /// `current_limit` (A) when both are known.
+    ///
+    /// # Errors
+    /// As [`MotorSection::spec`]; [`Error::Invalid`] for a stall torque without a no-load speed
+    /// or a catalog motor without any torque limit.
+    pub fn motor(&self, current_limit: Option<f64>) -> Result<Motor, Error> {
+        let spec = self.spec()?;
+        let catalog = self.catalog.is_some();
+        let driver_cap = spec
+            .torque_constant()
+            .zip(current_limit)
+            .map(|(kt, i)| kt * i);
+        let peak = match (self.peak_torque, spec.torque_limit()) {
+            (Some(t), _) => t.si(),
+            (None, Some(t)) => driver_cap.map_or(t, |c| c.min(t)),
+            (None, None) => {
+                return Err(InvalidInput::new(
+                    "motor.peak_torque",
+                    "(not given)",
+                    "the catalog motor has no peak torque, peak current or stall torque: give motor.peak_torque",
+                )
+                .into());
+            }
+        };
+        let w0 = self
+            .no_load_speed
+            .map(AngularSpeed::si)
+            .or_else(|| catalog.then(|| spec.get(Field::NoLoadSpeed)).flatten());
+        let stall = self
+            .stall_torque
+            .map(Torque::si)
+            .or_else(|| catalog.then(|| spec.get(Field::StallTorque)).flatten());
+        let torque_speed = match (w0, stall) {
+            (None, None) => TorqueSpeed::Peak { torque_n_m: peak },
+            (None, Some(_)) if !catalog => {
                 return Err(InvalidInput::new(
                     "motor.stall_torque",
                     "(given)",
@@ -67,18 +154,217 @@ impl MotorSection {
                 )
                 .into());
             }
+            (None, Some(_)) => TorqueSpeed::Peak { torque_n_m: peak },
             (Some(w0), stall) => TorqueSpeed::Line {
-                stall_torque_n_m: stall.map_or(self.peak_torque.si(), Torque::si),
-                no_load_speed_rad_s: w0.si(),
-                current_limit_n_m: Some(self.peak_torque.si()),
+                stall_torque_n_m: stall.unwrap_or(peak).max(peak),
+                no_load_speed_rad_s: w0,
+                current_limit_n_m: Some(peak),
             },
         };
+        let continuous = self
+            .continuous_torque
+            .map(Torque::si)
+            .or_else(|| catalog.then(|| spec.continuous_torque()).flatten());
         Ok(Motor {
-            name: self.name.clone().unwrap_or_else(|| "motor".to_string()),
+            name: self.name.clone().unwrap_or_else(|| {
+                if catalog {
+                    spec.name.clone()
+                } else {
+                    "motor".to_string()
+                }
+            }),
             torque_speed,
-            continuous_torque_n_m: self.continuous_torque.map(Torque::si),
+            continuous_torque_n_m: continuous,
             efficiency: Efficiency::new(self.efficiency.si(), "study file [motor] efficiency"),
         })
+    }
+}
+
+fn zero_ratio() -> Ratio {
+    Ratio::from_si(0.0)
+}
+
+/// `[driver]`: the motor driver and battery.
+#[derive(Debug, Clone, Default, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct DriverSection {
+    /// Bus (battery) voltage: the voltage check's limit.
+    #[serde(default)]
+    pub bus_voltage: Option<Voltage>,
+    /// The driver's current limit: the current check's limit (with the motor's peak current).
+    #[serde(default)]
+    pub current_limit: Option<Current>,
+    /// Share of the regenerated energy returned to the battery (default 0: dissipated).
+    #[serde(default = "zero_ratio")]
+    pub regen_efficiency: Ratio,
+    /// Battery energy, for strides per charge.
+    #[serde(default)]
+    pub battery_energy: Option<Energy>,
+}
+
+/// How `[drive] friction` is chosen: `"datasheet"` (Coulomb `Kt·I0`), `"zero"`, or a table
+/// `{ coulomb = "5 mN m", viscous = "1e-6 N m s" }`.
+#[derive(Debug, Clone, Default, Deserialize, Serialize)]
+#[serde(untagged)]
+pub enum FrictionSpec {
+    /// `"datasheet"` or `"zero"`.
+    Named(FrictionName),
+    /// Given values.
+    Given {
+        /// Coulomb torque at the motor shaft.
+        coulomb: Torque,
+        /// Viscous coefficient at the motor shaft (N·m·s/rad; a bare number).
+        #[serde(default)]
+        viscous: f64,
+    },
+    /// Not given: the datasheet's.
+    #[default]
+    #[serde(skip)]
+    Default,
+}
+
+/// A named friction choice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FrictionName {
+    /// Coulomb `Kt·I0` from the datasheet.
+    Datasheet,
+    /// None.
+    Zero,
+}
+
+fn ten_minutes() -> Time {
+    Time::from_si(600.0)
+}
+fn room() -> Temperature {
+    Temperature::from_si(crate::actuator::catalog::DATASHEET_AMBIENT_K)
+}
+fn twenty() -> usize {
+    20
+}
+fn one_degree() -> Angle {
+    Angle::from_si(1f64.to_radians())
+}
+
+/// `[drive]`: how the drive is followed along the gait.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct DriveSection {
+    /// Length of the walk the winding temperature is followed over (default 10 min).
+    #[serde(default = "ten_minutes")]
+    pub walk: Time,
+    /// Ambient temperature (default 25 °C).
+    #[serde(default = "room")]
+    pub ambient: Temperature,
+    /// Inertia of the reducer's input side at the motor shaft (default 0, said so).
+    #[serde(default)]
+    pub reducer_inertia: Option<Inertia>,
+    /// Friction at the motor shaft (default `datasheet`).
+    #[serde(default)]
+    pub friction: FrictionSpec,
+    /// Grid points per gait sample for the motor's dynamics (1–1000, default 20).
+    #[serde(default = "twenty")]
+    pub substeps: usize,
+    /// How far a local extremum of the target may lie from a dead centre for the crank to pass
+    /// it (default 1°).
+    #[serde(default = "one_degree")]
+    pub dead_centre_tolerance: Angle,
+    /// Largest range-of-motion coverage error the check accepts (default 1°).
+    #[serde(default = "one_degree")]
+    pub rom_tolerance: Angle,
+}
+
+impl Default for DriveSection {
+    fn default() -> Self {
+        Self {
+            walk: ten_minutes(),
+            ambient: room(),
+            reducer_inertia: None,
+            friction: FrictionSpec::Default,
+            substeps: twenty(),
+            dead_centre_tolerance: one_degree(),
+            rom_tolerance: one_degree(),
+        }
+    }
+}
+
+impl DriveSection {
+    /// The reducer inertia (kg·m²; 0 when not given).
+    pub fn reducer_inertia(&self) -> f64 {
+        self.reducer_inertia.map_or(0.0, Inertia::si)
+    }
+
+    /// The friction choice.
+    pub fn friction(&self) -> Friction {
+        match &self.friction {
+            FrictionSpec::Named(FrictionName::Zero) => Friction::Zero,
+            FrictionSpec::Named(FrictionName::Datasheet) | FrictionSpec::Default => {
+                Friction::Datasheet
+            }
+            FrictionSpec::Given { coulomb, viscous } => Friction::Given {
+                coulomb_n_m: coulomb.si(),
+                viscous_n_m_s: *viscous,
+            },
+        }
+    }
+
+    /// Checks the values no other part checks.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] naming `drive.walk`, `drive.substeps`, `drive.rom_tolerance`,
+    /// `drive.dead_centre_tolerance`, `drive.reducer_inertia`, `drive.friction`.
+    pub fn check(&self) -> Result<(), Error> {
+        let w = self.walk.si();
+        if !(w.is_finite() && w > 0.0 && w <= 24.0 * 3600.0) {
+            return Err(InvalidInput::new(
+                "drive.walk",
+                format!("{w} s"),
+                "give a walk longer than 0 and at most 24 h",
+            )
+            .into());
+        }
+        if !(1..=1000).contains(&self.substeps) {
+            return Err(
+                InvalidInput::new("drive.substeps", self.substeps, "give 1 to 1000").into(),
+            );
+        }
+        let r = self.rom_tolerance.si();
+        if !(r.is_finite() && r >= 0.0) {
+            return Err(InvalidInput::new(
+                "drive.rom_tolerance",
+                format!("{} deg", r.to_degrees()),
+                "must be zero or positive",
+            )
+            .into());
+        }
+        let j = self.reducer_inertia();
+        if !(j.is_finite() && j >= 0.0) {
+            return Err(InvalidInput::new(
+                "drive.reducer_inertia",
+                format!("{j} kg m^2"),
+                "must be zero or positive",
+            )
+            .into());
+        }
+        if let Friction::Given {
+            coulomb_n_m,
+            viscous_n_m_s,
+        } = self.friction()
+        {
+            if !(coulomb_n_m.is_finite()
+                && coulomb_n_m >= 0.0
+                && viscous_n_m_s.is_finite()
+                && viscous_n_m_s >= 0.0)
+            {
+                return Err(InvalidInput::new(
+                    "drive.friction",
+                    format!("coulomb {coulomb_n_m} N m, viscous {viscous_n_m_s} N m s"),
+                    "both must be zero or positive",
+                )
+                .into());
+            }
+        }
+        Ok(())
     }
 }
 
@@ -204,6 +490,12 @@ pub struct KneeStudy {
     pub belt: BeltSection,
     /// The knee bearing.
     pub bearing: BearingSection,
+    /// The motor driver and battery.
+    #[serde(default)]
+    pub driver: DriverSection,
+    /// How the drive is followed along the gait.
+    #[serde(default)]
+    pub drive: DriveSection,
     /// The four-bar synthesis.
     pub fourbar: FourbarSection,
     /// Report settings.
@@ -241,6 +533,33 @@ impl KneeStudy {
                 "must be finite and not zero",
             )
             .into());
+        }
+        self.drive.check()?;
+        let e = self.driver.regen_efficiency.si();
+        if !(0.0..=1.0).contains(&e) {
+            return Err(
+                InvalidInput::new("driver.regen_efficiency", e, "must lie in [0, 1]").into(),
+            );
+        }
+        for (key, v) in [
+            (
+                "driver.bus_voltage",
+                self.driver.bus_voltage.map(Voltage::si),
+            ),
+            (
+                "driver.current_limit",
+                self.driver.current_limit.map(Current::si),
+            ),
+            (
+                "driver.battery_energy",
+                self.driver.battery_energy.map(Energy::si),
+            ),
+        ] {
+            if let Some(v) = v {
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(InvalidInput::new(key, v, "must be positive").into());
+                }
+            }
         }
         Ok(())
     }

@@ -20,6 +20,15 @@ fn light() -> String {
         .replace("repeats = 10", "repeats = 2")
 }
 
+/// [`light`] with the paper's motor as the legacy `[motor]` values (0.94 N·m peak, η 0.98) in
+/// place of the catalog motor: the chain of ERRATA.md's hand calculations.
+fn paper_motor(text: &str) -> String {
+    text.replace(
+        "catalog = \"maxon_ec4pole30_305014\"",
+        "peak_torque = \"0.94 N m\"\nefficiency = \"98 %\"",
+    )
+}
+
 fn run_text(text: &str) -> KneeOutcome {
     let s = load(&src(text)).unwrap();
     run(&s, None, &NoProgress).unwrap()
@@ -27,7 +36,7 @@ fn run_text(text: &str) -> KneeOutcome {
 
 #[test]
 fn default_study_chain_and_cycloid_by_hand() {
-    let out = run_text(&light());
+    let out = run_text(&paper_motor(&light()));
     // Crank torque 0.94 × 0.98 × 12 × 0.89 × 4 = 39.354 N·m (ERRATA.md, torque chain).
     let hand = 0.94 * 0.98 * 12.0 * 0.89 * 4.0;
     assert!((out.chain.crank_torque_n_m - hand).abs() < 1e-12);
@@ -50,18 +59,19 @@ fn default_study_chain_and_cycloid_by_hand() {
 
 #[test]
 fn capability_matches_finite_differences_of_the_linkage() {
-    let out = run_text(&light());
+    let out = run_text(&paper_motor(&light()));
     let spec = out.synthesis_outcome_spec().clone();
     let kl = knee_linkage(&out.design.design, &spec).unwrap();
     let eta = 0.98 * 0.89 * 0.95;
-    let phase0 = out.design.design.phase0_rad;
     let n = out.design.check.points.len();
+    assert_eq!(out.drive.cycle.len(), n);
     let mut checked = 0;
     for (k, p) in out.design.check.points.iter().enumerate() {
         let Some(op) = &p.operating_point else {
             continue;
         };
-        let theta1 = phase0 + spec.crank_direction.sign() * TAU * k as f64 / n as f64;
+        // The crank on its schedule.
+        let theta1 = out.drive.cycle[k].crank_rad;
         // dq/dθ1 by central differences of the knee angle.
         let h = 1e-6;
         let q = |t: f64| kl.state(t).map(|s| s.knee_angle);
@@ -148,8 +158,9 @@ fn a_users_gait_file_replaces_the_target() {
 
 #[test]
 fn speed_and_thermal_limits_change_the_verdict() {
-    // The schedule needs 2400 rpm at the motor; a 2000 rpm no-load speed cannot walk.
-    let slow = light().replace(
+    // The crank schedule drives the motor well above 2000 rpm in swing; a 2000 rpm no-load
+    // speed cannot walk.
+    let slow = paper_motor(&light()).replace(
         "# no_load_speed = \"3000 rpm\"",
         "no_load_speed = \"2000 rpm\"",
     );
@@ -163,7 +174,7 @@ fn speed_and_thermal_limits_change_the_verdict() {
             .any(|r| r.contains("no-load"))
     );
     // A continuous rating of 0.01 N·m is far below any walking RMS.
-    let hot = light().replace(
+    let hot = paper_motor(&light()).replace(
         "# continuous_torque = \"0.35 N m\"",
         "continuous_torque = \"0.01 N m\"",
     );
@@ -242,9 +253,27 @@ fn bad_study_values_are_input_errors() {
         "body_mass",
     );
     bad(
-        "# stall_torque = \"1.2 N m\"",
-        "stall_torque = \"1.2 N m\"",
+        "catalog = \"maxon_ec4pole30_305014\"",
+        "peak_torque = \"0.94 N m\"\nstall_torque = \"1.2 N m\"",
         "no_load_speed",
+    );
+    bad(
+        "catalog = \"maxon_ec4pole30_305014\"",
+        "catalog = \"no_such_motor\"",
+        "no_such_motor",
+    );
+    bad("walk = \"10 min\"", "walk = \"0 min\"", "drive.walk");
+    bad("walk = \"10 min\"", "walk = \"3 kg\"", "walk");
+    bad("substeps = 20", "substeps = 0", "drive.substeps");
+    bad(
+        "regen_efficiency = \"70 %\"",
+        "regen_efficiency = \"170 %\"",
+        "driver.regen_efficiency",
+    );
+    bad(
+        "bus_voltage = \"36 V\"",
+        "bus_voltage = \"-36 V\"",
+        "driver.bus_voltage",
     );
     bad(
         "efficiency = \"95 %\"",
@@ -257,4 +286,112 @@ fn bad_study_values_are_input_errors() {
         "builtin = \"moon\"",
         "moon",
     );
+}
+
+/// The drive's schedule maps back through the linkage: the reported crank angles give the
+/// reported knee angles (to 1e-6°), which are the target clipped to the linkage's swing.
+#[test]
+fn drive_cycle_maps_back_through_the_linkage() {
+    let out = run_text(&light());
+    let spec = out.synthesis_outcome_spec().clone();
+    let kl = knee_linkage(&out.design.design, &spec).unwrap();
+    let sw = kl.swings(crate::mechanism::fourbar::knee::Output::Knee)[0];
+    let (lo, hi) = (sw.min.to_degrees(), sw.max.to_degrees());
+    assert!(!out.drive.cycle.is_empty());
+    for r in &out.drive.cycle {
+        let q = kl.state(r.crank_rad).unwrap().knee_angle.to_degrees();
+        assert!((q - r.knee_deg).abs() < 1e-6, "{q} vs {}", r.knee_deg);
+        let clipped = r.knee_target_deg.clamp(lo, hi);
+        assert!(
+            (clipped - r.knee_deg).abs() < 1e-6,
+            "{clipped} vs {}",
+            r.knee_deg
+        );
+    }
+    let s = out.drive.schedule.as_ref().unwrap();
+    let worst = out
+        .drive
+        .cycle
+        .iter()
+        .map(|r| (r.knee_target_deg - r.knee_deg).abs())
+        .fold(0.0, f64::max);
+    assert!((worst - s.rom_error_deg).abs() < 1e-6);
+}
+
+/// Every check of the verdict, case by case: the default fails (current, voltage, heat), a
+/// light user on a strong driver passes everything, the paper's motor leaves checks unrun, and
+/// a study without a driver cannot check current or voltage.
+#[test]
+fn the_verdict_says_can_walk_only_when_every_check_ran_and_passed() {
+    let out = run_text(&light());
+    let v = &out.drive.verdict;
+    assert!(!v.can_walk && v.summary.starts_with("cannot walk"), "{v:?}");
+    assert!(v.failed.iter().any(|f| f.starts_with("current")), "{v:?}");
+    assert_eq!(v, &out.design.verdict);
+    // The paper's design with its own motor: unrun checks name what the datasheet lacks.
+    let p = &out.paper.drive.verdict;
+    assert!(!p.can_walk);
+    assert!(
+        p.not_checked
+            .iter()
+            .any(|n| n.check == "heat" && n.missing.iter().any(|m| m == "rotor_inertia"))
+    );
+    assert!(p.summary.contains("not verified"), "{}", p.summary);
+
+    // A light user, a strong driver, a tolerant range check: everything runs and passes.
+    let easy = light()
+        .replace("body_mass = \"120 kg\"", "body_mass = \"15 kg\"")
+        .replace("bus_voltage = \"36 V\"", "bus_voltage = \"200 V\"")
+        .replace("current_limit = \"30 A\"", "current_limit = \"200 A\"")
+        .replace("walk = \"10 min\"", "walk = \"1 min\"")
+        .replace("rom_tolerance = \"1 deg\"", "rom_tolerance = \"40 deg\"");
+    let out = run_text(&easy);
+    let v = &out.drive.verdict;
+    assert!(v.can_walk, "{v:?}");
+    assert!(v.failed.is_empty() && v.not_checked.is_empty());
+    assert!(v.summary.starts_with("can walk"));
+    let t = &out.drive.thermal;
+    assert!(t.winding_max_c.unwrap() < t.limit_c.unwrap());
+
+    // No driver: current and voltage cannot be checked; never "can walk".
+    let no_driver: String = easy
+        .lines()
+        .filter(|l| !(l.starts_with("bus_voltage") || l.starts_with("current_limit")))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    assert_ne!(no_driver, easy);
+    let out = run_text(&no_driver);
+    let v = &out.drive.verdict;
+    assert!(!v.can_walk);
+    let names: Vec<&str> = v.not_checked.iter().map(|n| n.check.as_str()).collect();
+    assert!(names.contains(&"voltage"), "{v:?}");
+    assert!(
+        v.not_checked
+            .iter()
+            .any(|n| n.missing.iter().any(|m| m == "driver.bus_voltage"))
+    );
+    assert!(!v.summary.contains("can walk"), "{}", v.summary);
+}
+
+#[test]
+fn walk_verdict_cases_by_hand() {
+    let pass = |n: &str| (n.to_string(), true, String::new());
+    let fail = |n: &str| (n.to_string(), false, "why".to_string());
+    let unrun = || NotChecked {
+        check: "heat".into(),
+        missing: vec!["rotor_inertia".into()],
+    };
+    let v = WalkVerdict::new(&[pass("torque"), pass("heat")], vec![]);
+    assert!(v.can_walk && v.summary.starts_with("can walk"));
+    let v = WalkVerdict::new(&[pass("torque")], vec![unrun()]);
+    assert!(
+        !v.can_walk
+            && v.summary
+                .starts_with("not verified: heat (missing rotor_inertia)")
+    );
+    let v = WalkVerdict::new(&[fail("torque")], vec![unrun()]);
+    assert!(!v.can_walk && v.summary.starts_with("cannot walk: torque (why)"));
+    assert!(v.summary.contains("not verified"));
+    let v = WalkVerdict::new(&[], vec![]);
+    assert!(!v.can_walk);
 }
