@@ -1,7 +1,7 @@
 //! The knee drive of one design followed along the gait: the crank schedule by inversion
 //! ([`crate::mechanism::fourbar::schedule`]), the motor along it
 //! ([`crate::mechanism::drivetrain::dynamics`]), its envelope
-//! ([`crate::mechanism::drivetrain::envelope`]), the winding temperature over a walk
+//! ([`crate::mechanism::drivetrain::envelope`](mod@crate::mechanism::drivetrain::envelope)), the winding temperature over a walk
 //! ([`crate::actuator::thermal`]), the energy per stride and per battery charge, and the honest
 //! verdict: "can walk" only when every check ran and passed.
 //!
