@@ -24,7 +24,12 @@
 //!   target knee angle q*(p_k) and the linkage's knee angle q(θ1(p_k)) over the target's phase
 //!   samples p_k. A sample where the linkage does not assemble counts as an error of π.
 //!   [`Objective::RomCover`] is the paper's reading: the RMS of the differences between the
-//!   linkage's knee extremes over a crank turn and the target's (min, max); phase-free.
+//!   linkage's knee extremes over a crank turn and the target's (min, max) at the sampled
+//!   phases. [`Objective::Rom`] is Eq 20's intent with the crank on its schedule by inversion
+//!   ([`super::schedule`]): the exact swing's ends (the knee link's dead centres, located on
+//!   [`ROM_SAMPLES`] crank angles and refined by bisection on the closed-form rate) against
+//!   the target's range; its stance torque constraint is taken over the crank angles whose
+//!   knee angle lies in the stance window's knee range.
 //! * **Constraints** (each scaled to be dimensionless, ≤ 0 when met):
 //!   1. assembly over the whole schedule: the crank turns fully, i.e.
 //!      max(r1 + rb − (r2 + r3), |r2 − r3| − |r1 − rb|)/(r2 + r3) ≤ 0 (exact, see
@@ -51,6 +56,8 @@ pub const CONSTRAINT_NAMES: [&str; N_CONSTRAINTS] = [
     "torque ratio at stance >= demand",
     "Grashof type",
 ];
+/// Crank angles per turn on which [`Objective::Rom`] brackets the swing's ends.
+pub const ROM_SAMPLES: usize = 128;
 /// Number of design variables.
 pub const N_VARIABLES: usize = 6;
 /// Names of the design variables, in order (SI: m and rad).
@@ -60,12 +67,20 @@ pub const VARIABLE_NAMES: [&str; N_VARIABLES] = ["r1", "r2", "r3", "rb", "theta0
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum Objective {
-    /// RMS error between the target knee curve and the linkage's knee angle over the crank
-    /// schedule (rad).
+    /// RMS error between the target knee curve and the linkage's knee angle over the
+    /// constant-speed crank schedule (rad); also spelled `constant_speed_fit`.
     #[default]
+    #[serde(alias = "constant_speed_fit", alias = "constant-speed-fit")]
     KneeCurveRms,
-    /// The paper's range-of-motion reading: RMS of the errors of the knee's min and max (rad).
+    /// The paper's range-of-motion reading on the constant-speed schedule: RMS of the errors of
+    /// the knee's min and max over the sampled phases (rad).
     RomCover,
+    /// Eq 20's intent with the crank on its schedule by inversion: the linkage's exact swing
+    /// over a full crank turn (its ends are the knee link's dead centres) against the target's
+    /// range, RMS of the two end errors (rad). Phase-free; the stance torque constraint takes
+    /// the smallest torque ratio over the crank angles whose knee angle lies in the stance
+    /// window's knee range (either arc: the schedule may use both).
+    Rom,
 }
 
 /// Sense in which the crank turns as the gait cycle advances.
@@ -226,6 +241,8 @@ pub struct Evaluator {
     stance_idx: Vec<usize>,
     target_min: f64,
     target_max: f64,
+    /// Knee range of the target inside the stance window (rad).
+    stance_knee: (f64, f64),
 }
 
 impl Evaluator {
@@ -271,19 +288,26 @@ impl Evaluator {
             .copied()
             .zip(spec.target.knee.iter().copied())
             .collect();
-        let stance_idx = samples
+        let stance_idx: Vec<usize> = samples
             .iter()
             .enumerate()
             .filter(|(_, (p, _))| *p >= a && *p < b)
             .map(|(i, _)| i)
             .collect();
         let (target_min, target_max) = spec.target.range();
+        let stance_knee = stance_idx
+            .iter()
+            .map(|&i: &usize| samples[i].1)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), q| {
+                (lo.min(q), hi.max(q))
+            });
         Ok(Self {
             spec,
             samples,
             stance_idx,
             target_min,
             target_max,
+            stance_knee,
         })
     }
 
@@ -349,6 +373,9 @@ impl Evaluator {
             Some(GrashofRequirement::CrankRocker) => spl.max((r1 - r2.min(r3).min(rb)) / r1),
         };
 
+        if self.spec.objective == Objective::Rom {
+            return self.evaluate_rom(&fb, g, mu_worst, turns);
+        }
         // Objective and the stance torque ratio over the schedule.
         let link = self.spec.knee.link;
         let mut sq = 0.0;
@@ -389,7 +416,7 @@ impl Evaluator {
         let n = self.samples.len().max(1) as f64;
         let objective = match self.spec.objective {
             Objective::KneeCurveRms => (sq / n).sqrt(),
-            Objective::RomCover => {
+            Objective::RomCover | Objective::Rom => {
                 if qmin.is_finite() {
                     (((qmin - self.target_min).powi(2) + (qmax - self.target_max).powi(2)) / 2.0)
                         .sqrt()
@@ -401,6 +428,125 @@ impl Evaluator {
 
         // 3. Torque ratio at stance.
         let req = self.spec.required_torque_ratio;
+        g[2] = if req > 0.0 && stance_seen {
+            1.0 - stance_min.min(1e6 * req) / req
+        } else {
+            0.0
+        };
+        DesignEvaluation {
+            objective,
+            constraints: g,
+            mu_worst,
+            stance_torque_ratio_min: (stance_seen && stance_min.is_finite()).then_some(stance_min),
+        }
+    }
+
+    /// The knee angle and its rate dK/dθ1 at crank angle `t` (rad), if the linkage assembles.
+    #[inline]
+    fn knee_at(&self, fb: &FourBar, t: f64) -> Option<(f64, Option<f64>, Option<f64>)> {
+        let a = *fb.pose(t, self.spec.branch).assembly()?;
+        let link = self.spec.knee.link;
+        let theta = match link {
+            KneeLink::Coupler => a.theta2,
+            KneeLink::Rocker => a.theta3,
+        };
+        let s = self.spec.knee.flexion.sign();
+        Some((
+            self.spec.knee.knee_angle(theta),
+            fb.velocity_ratio(&a, link).map(|v| s * v),
+            fb.torque_ratio(&a, link),
+        ))
+    }
+
+    /// The crank angle in (`lo`, `hi`) where the knee rate changes sign (bisection), and the
+    /// knee angle there.
+    fn extreme_between(&self, fb: &FourBar, lo: f64, hi: f64, rate_lo: f64) -> Option<f64> {
+        let (mut a, mut b) = (lo, hi);
+        for _ in 0..48 {
+            let m = 0.5 * (a + b);
+            let r = self.knee_at(fb, m)?.1?;
+            if (r > 0.0) == (rate_lo > 0.0) {
+                a = m;
+            } else {
+                b = m;
+            }
+        }
+        Some(self.knee_at(fb, 0.5 * (a + b))?.0)
+    }
+
+    /// [`Objective::Rom`]: the exact swing over a full turn against the target's range, and the
+    /// stance torque constraint over the crank angles inside the stance knee range.
+    fn evaluate_rom(
+        &self,
+        fb: &FourBar,
+        mut g: [f64; N_CONSTRAINTS],
+        mu_worst: Option<f64>,
+        turns: bool,
+    ) -> DesignEvaluation {
+        let fail = |mut g: [f64; N_CONSTRAINTS]| {
+            g[2] = g[2].max(if self.spec.required_torque_ratio > 0.0 {
+                1.0
+            } else {
+                0.0
+            });
+            DesignEvaluation {
+                objective: PI,
+                constraints: g,
+                mu_worst,
+                stance_torque_ratio_min: None,
+            }
+        };
+        if !turns {
+            return fail(g);
+        }
+        let n = ROM_SAMPLES;
+        let step = 2.0 * PI / n as f64;
+        let (mut qmin, mut qmax) = (f64::INFINITY, f64::NEG_INFINITY);
+        let mut prev: Option<(f64, f64)> = None;
+        let mut first: Option<(f64, f64)> = None;
+        let mut samples_ok = true;
+        let mut stance_min = f64::INFINITY;
+        let (slo, shi) = self.stance_knee;
+        let refine = |t0: f64, r0: f64, t1: f64, r1: f64, qmin: &mut f64, qmax: &mut f64| {
+            if (r0 > 0.0) != (r1 > 0.0) {
+                if let Some(q) = self.extreme_between(fb, t0, t1, r0) {
+                    *qmin = qmin.min(q);
+                    *qmax = qmax.max(q);
+                }
+            }
+        };
+        for k in 0..n {
+            let t = -PI + step * k as f64;
+            let Some((q, rate, tr)) = self.knee_at(fb, t) else {
+                samples_ok = false;
+                break;
+            };
+            qmin = qmin.min(q);
+            qmax = qmax.max(q);
+            if q >= slo && q <= shi {
+                if let Some(tr) = tr {
+                    stance_min = stance_min.min((self.spec.efficiency * tr).abs());
+                }
+            }
+            let Some(r) = rate else { continue };
+            if let Some((tp, rp)) = prev {
+                refine(tp, rp, t, r, &mut qmin, &mut qmax);
+            }
+            if first.is_none() {
+                first = Some((t, r));
+            }
+            prev = Some((t, r));
+        }
+        if !samples_ok {
+            return fail(g);
+        }
+        if let (Some((tp, rp)), Some((tf, rf))) = (prev, first) {
+            refine(tp, rp, tf + 2.0 * PI, rf, &mut qmin, &mut qmax);
+        }
+        let objective =
+            (((qmin - self.target_min).powi(2) + (qmax - self.target_max).powi(2)) / 2.0).sqrt();
+        let req = self.spec.required_torque_ratio;
+        let stance_seen = !self.stance_idx.is_empty();
         g[2] = if req > 0.0 && stance_seen {
             1.0 - stance_min.min(1e6 * req) / req
         } else {
@@ -548,6 +694,43 @@ mod tests {
         let mut g = [0.0; N_CONSTRAINTS];
         assert_eq!(ev.evaluate(&x, &mut g), e.objective);
         assert_eq!(g, e.constraints);
+    }
+
+    #[test]
+    fn exact_rom_objective_uses_the_swing_and_ignores_the_phase() {
+        // The swing from `KneeLinkage::swings` (1440 samples + bisection, an independent path).
+        let mut s = spec(sine_target());
+        let (tl, th) = s.target.range();
+        s.objective = Objective::Rom;
+        let fb = FourBar::al_kouzbary_2022();
+        let kl = super::super::KneeLinkage::new(fb, s.branch, s.knee).unwrap();
+        let sw = kl.swings(super::super::knee::Output::Knee)[0];
+        let want = (((sw.min - tl).powi(2) + (sw.max - th).powi(2)) / 2.0).sqrt();
+        let ev = Evaluator::new(s.clone()).unwrap();
+        for phase0 in [0.0, 1.3, -2.9] {
+            let x = [fb.r1(), fb.r2(), fb.r3(), fb.rb(), fb.theta0(), phase0];
+            let got = ev.evaluate_design(&x).objective;
+            assert!((got - want).abs() < 1e-9, "{got} vs {want}");
+        }
+        // A linkage whose swing equals the target's range scores zero: the target made from
+        // the swing's own ends.
+        let pct: Vec<f64> = (0..50).map(|k| 2.0 * f64::from(k)).collect();
+        let q: Vec<f64> = pct
+            .iter()
+            .map(|p| {
+                let u = 0.5 - 0.5 * (2.0 * PI * p / 100.0).cos();
+                sw.min + (sw.max - sw.min) * u
+            })
+            .collect();
+        s.target = KneeTarget::from_percent("swing", &pct, &q, None).unwrap();
+        let ev = Evaluator::new(s).unwrap();
+        let x = [fb.r1(), fb.r2(), fb.r3(), fb.rb(), fb.theta0(), 0.0];
+        assert!(ev.evaluate_design(&x).objective < 1e-9);
+        // Objective names: `constant_speed_fit` is the old `knee_curve_rms`.
+        let o: Objective = serde_json::from_str("\"constant_speed_fit\"").unwrap();
+        assert_eq!(o, Objective::KneeCurveRms);
+        let o: Objective = serde_json::from_str("\"rom\"").unwrap();
+        assert_eq!(o, Objective::Rom);
     }
 
     #[test]

@@ -245,6 +245,7 @@ impl SynthesisOutcome {
                     match self.objective {
                         Objective::KneeCurveRms => "RMS knee-angle error over the gait cycle",
                         Objective::RomCover => "RMS error of the knee's min and max (the paper's RoM reading)",
+                        Objective::Rom => "RMS error of the ends of the linkage's exact swing against the knee's range (Eq 20's intent; the crank follows its schedule by inversion)",
                     },
                     self.conventions,
                     fmt_num(self.knee_demand_nm, 4),
