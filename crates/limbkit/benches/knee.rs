@@ -1,8 +1,10 @@
 //! The knee study with no arguments (`limbkit knee study`): the whole pipeline (gait target,
-//! 10 PSO runs of the four-bar synthesis, cycloid, chain, demand check, the paper's design), and
-//! the same with every output file rendered (`--out`), plus the drivetrain's cycle check alone.
+//! 10 PSO runs of the four-bar synthesis, cycloid, chain, the drive of both designs along the
+//! gait with a 10-minute walk, the paper's design), the same with a 60-minute walk, and with
+//! every output file rendered (`--out`), plus the drivetrain's cycle check alone.
 //!
-//! Target (issue 7): `limbkit knee study` with no arguments in under 2 s (release).
+//! Targets: issue 7, `limbkit knee study` with no arguments in under 2 s (release); issue 13,
+//! with the drive and `--walk 10min` in under 1 s (release).
 //! Run: `cargo bench -p limbkit --bench knee`.
 //!
 //! Past figures (medians, 2-core shared dev machine, 2026-12-12): run 262 ms, run + all
@@ -25,6 +27,11 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(20));
     g.bench_function("knee_study_default_run", |b| {
         b.iter(|| knee::run(black_box(&study), None, &NoProgress).expect("runs"))
+    });
+    let mut long = study.clone();
+    long.drive.walk = limbkit::units::Time::from_si(3600.0);
+    g.bench_function("knee_study_default_run_walk_60min", |b| {
+        b.iter(|| knee::run(black_box(&long), None, &NoProgress).expect("runs"))
     });
     g.bench_function("knee_study_default_run_and_outputs", |b| {
         b.iter(|| {

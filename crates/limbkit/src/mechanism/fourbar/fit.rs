@@ -27,7 +27,7 @@
 //!   linkage's knee extremes over a crank turn and the target's (min, max) at the sampled
 //!   phases. [`Objective::Rom`] is Eq 20's intent with the crank on its schedule by inversion
 //!   ([`super::schedule`]): the exact swing's ends (the knee link's dead centres, located on
-//!   [`ROM_SAMPLES`] crank angles and refined by bisection on the closed-form rate) against
+//!   [`ROM_SAMPLES`] crank angles and refined by false position on the closed-form rate) against
 //!   the target's range; its stance torque constraint is taken over the crank angles whose
 //!   knee angle lies in the stance window's knee range.
 //! * **Constraints** (each scaled to be dimensionless, ≤ 0 when met):
@@ -57,7 +57,7 @@ pub const CONSTRAINT_NAMES: [&str; N_CONSTRAINTS] = [
     "Grashof type",
 ];
 /// Crank angles per turn on which [`Objective::Rom`] brackets the swing's ends.
-pub const ROM_SAMPLES: usize = 128;
+pub const ROM_SAMPLES: usize = 48;
 /// Number of design variables.
 pub const N_VARIABLES: usize = 6;
 /// Names of the design variables, in order (SI: m and rad).
@@ -458,17 +458,43 @@ impl Evaluator {
         ))
     }
 
-    /// The crank angle in (`lo`, `hi`) where the knee rate changes sign (bisection), and the
-    /// knee angle there.
+    /// The crank angle in (`lo`, `hi`) where the knee rate changes sign (Illinois false
+    /// position on the closed-form rate, to 1e-12 rad), and the knee angle there.
     fn extreme_between(&self, fb: &FourBar, lo: f64, hi: f64, rate_lo: f64) -> Option<f64> {
+        let rate = |t: f64| self.knee_at(fb, t).and_then(|k| k.1);
         let (mut a, mut b) = (lo, hi);
-        for _ in 0..48 {
-            let m = 0.5 * (a + b);
-            let r = self.knee_at(fb, m)?.1?;
-            if (r > 0.0) == (rate_lo > 0.0) {
+        let (mut fa, mut fb_) = (rate_lo, rate(hi)?);
+        let mut side = 0i8;
+        for _ in 0..60 {
+            if (b - a).abs() < 1e-12 {
+                break;
+            }
+            let m = (a * fb_ - b * fa) / (fb_ - fa);
+            let m = if m > a.min(b) && m < a.max(b) {
+                m
+            } else {
+                0.5 * (a + b)
+            };
+            let fm = rate(m)?;
+            if fm == 0.0 {
                 a = m;
+                b = m;
+                break;
+            }
+            if (fm > 0.0) == (fa > 0.0) {
+                a = m;
+                fa = fm;
+                if side == -1 {
+                    fb_ *= 0.5;
+                }
+                side = -1;
             } else {
                 b = m;
+                fb_ = fm;
+                if side == 1 {
+                    fa *= 0.5;
+                }
+                side = 1;
             }
         }
         Some(self.knee_at(fb, 0.5 * (a + b))?.0)

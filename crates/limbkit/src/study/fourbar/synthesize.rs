@@ -453,8 +453,23 @@ fn best_analysis(
 
 /// Branch, knee link and crank schedule of `spec`, in words.
 fn conventions(spec: &SynthesisSpec) -> String {
+    let schedule = if spec.objective == Objective::Rom {
+        "objective rom: the swing over a full crank turn against the knee's range, phase-free (the crank then follows the gait by inversion; φ0 only places the constant-speed reference curve)".to_string()
+    } else {
+        format!(
+            "crank turns once per gait cycle at constant speed ({}), θ1 = φ0 {} 2π·phase",
+            match spec.crank_direction {
+                CrankDirection::Ccw => "counter-clockwise",
+                CrankDirection::Cw => "clockwise",
+            },
+            match spec.crank_direction {
+                CrankDirection::Ccw => "+",
+                CrankDirection::Cw => "−",
+            },
+        )
+    };
     format!(
-        "branch {}; shank on the {}; knee = {}·(θ_link − {}°); crank turns once per gait cycle at constant speed ({}), θ1 = φ0 {} 2π·phase",
+        "branch {}; shank on the {}; knee = {}·(θ_link − {}°); {schedule}",
         spec.branch,
         spec.knee.link,
         if spec.knee.flexion == Flexion::Cw {
@@ -463,14 +478,6 @@ fn conventions(spec: &SynthesisSpec) -> String {
             "+1"
         },
         fmt_num(spec.knee.zero.to_degrees(), 4),
-        match spec.crank_direction {
-            CrankDirection::Ccw => "counter-clockwise",
-            CrankDirection::Cw => "clockwise",
-        },
-        match spec.crank_direction {
-            CrankDirection::Ccw => "+",
-            CrankDirection::Cw => "−",
-        },
     )
 }
 
