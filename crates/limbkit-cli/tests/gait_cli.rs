@@ -316,3 +316,63 @@ fn option_errors_name_the_flag_not_the_field() {
     let warnings = v["warnings"].to_string();
     assert!(warnings.contains("gait cycle (--cycle-time)"), "{warnings}");
 }
+
+#[test]
+fn an_opensim_pair_with_moment_and_force_files() {
+    let t = |f: &str| data(&format!("horst2019_s01/trials/{f}"));
+    let (ik, id, fo) = (
+        t("S01_0002_IK.mot"),
+        t("S01_0002_ID.sto"),
+        t("S01_0002_Gait_forces.sto"),
+    );
+    let other = t("S01_0003_ID.sto");
+    let run = |moment: &str, extra: &[&str]| {
+        let mut args = vec![
+            "gait",
+            "summarize",
+            ik.as_str(),
+            "--moment-file",
+            moment,
+            "--force-file",
+            fo.as_str(),
+            "--subject-mass",
+            "68.9 kg",
+            "--heel-strike",
+            "force:ground_force_1_v_2>20N+knee",
+        ];
+        args.extend_from_slice(extra);
+        limbkit(&args)
+    };
+    let v = common::json(&run(&id, &["--format", "json"]));
+    assert_eq!(v["n_strides"], 1);
+    // The plate strike of trial 0002 (PROVENANCE.md): 0.094 s.
+    assert!((v["strides"][0]["t_start_s"].as_f64().unwrap() - 0.094).abs() < 1e-9);
+    assert!(v["curves"]["knee_moment_mean_n_m_per_kg"].is_array());
+    // Another trial's moment file, a missing column, no stride: exit 2 naming the problem.
+    expect_input_error(&run(&other, &[]), &["--moment-file", "time base"]);
+    expect_input_error(
+        &run(&id, &["--column", "knee=knee_angle_x"]),
+        &["knee_angle_x"],
+    );
+    let o = limbkit(&[
+        "gait",
+        "summarize",
+        ik.as_str(),
+        "--force-file",
+        fo.as_str(),
+        "--heel-strike",
+        "force:ground_force_1_v_2>20N",
+    ]);
+    expect_input_error(&o, &["too few strides"]);
+    // N·m moments without the subject's mass.
+    let o = limbkit(&[
+        "gait",
+        "summarize",
+        ik.as_str(),
+        "--moment-file",
+        id.as_str(),
+        "--heel-strike",
+        "knee",
+    ]);
+    expect_input_error(&o, &["--subject-mass"]);
+}

@@ -11,10 +11,10 @@ use limbkit::gait::filter::LowPass;
 use limbkit::gait::read::Format;
 use limbkit::gait::stride::{DEFAULT_POINTS, StrideBounds};
 use limbkit::gait::summary::{ColumnSpec, GaitSummary};
-use limbkit::gait::{self, GaitError, GaitOptions, Side};
+use limbkit::gait::{self, GaitError, GaitFiles, GaitOptions, NamedBytes, Side};
 use limbkit::report::fmt_num;
 use limbkit::study;
-use limbkit::units::Time;
+use limbkit::units::{Mass, Time};
 
 use crate::cli::common::{
     CliError, Format as OutFormat, OutputArgs, flag_name, print_table, read_input,
@@ -44,6 +44,10 @@ Examples:
       --markers gaitkit --heel-strike kinematic --side left --format json
   limbkit gait summarize walk.mot --column knee=knee_angle_r --heel-strike times:0.54,1.61,2.68
   limbkit gait summarize data/gait/schwartz2008_normative/schwartz2008_sagittal_mean_sd.csv
+  limbkit gait summarize data/gait/horst2019_s01/trials/S01_0002_IK.mot \
+      --moment-file data/gait/horst2019_s01/trials/S01_0002_ID.sto --subject-mass 68.9kg \
+      --force-file data/gait/horst2019_s01/trials/S01_0002_Gait_forces.sto \
+      --heel-strike 'force:ground_force_1_v_2>20N+knee'
 
 --markers SPEC: comma-separated ROLE=MARKER items (roles shoulder, hip, knee, ankle, heel, toe,
   pelvis; pelvis=A+B averages), presets leg2d ({S}SHO,{S}GTRO,{S}LEK,{S}LM,{S}HEE,{S}MT5) and
@@ -52,9 +56,12 @@ Examples:
   z up for C3D). {side}/{s}/{S} become right/r/R or left/l/L from --side. A marker M's columns
   are M.PosX, M_x, M.x or MX (unit suffix allowed, e.g. right_heel_x_mm).
 Angles (deg out): hip flexion +, knee flexion + (0 = straight), ankle dorsiflexion +.
---heel-strike: force:COLUMN>20N (or < for a negative force), times:t1,t2,..[;toe-off:t1,..],
-  kinematic (Zeni et al. 2008, needs --markers), events (stored in a C3D; the default when the
-  file has them).
+--heel-strike: force:COLUMN>20N (or < for a negative force; the column in --force-file if
+  given), force:COLUMN>20N+knee (strikes off the plates from the knee angle, matched to a plate
+  strike), times:t1,t2,..[;toe-off:t1,..], kinematic (Zeni et al. 2008, needs --markers), knee
+  (the terminal-swing knee minimum), events (stored in a C3D; the default when the file has them).
+--moment-file: joint moments on the gait file's time base (an OpenSim _ID.sto: moments in N m,
+  flexion +, divided by --subject-mass); --force-file: force plates on their own time base.
 --lowpass F: zero-phase 2nd-order Butterworth run forward and back, F = -3 dB of the combined
   filter (Winter's convention); no filtering without it.";
 
@@ -64,6 +71,13 @@ Angles (deg out): hip flexion +, knee flexion + (0 = straight), ankle dorsiflexi
 pub(crate) struct SummarizeArgs {
     /// The gait file.
     pub file: PathBuf,
+    /// Joint moments on the gait file's time base (an OpenSim `_ID.sto`).
+    #[arg(long, value_name = "FILE")]
+    pub moment_file: Option<PathBuf>,
+    /// Force plates of the trial, on their own time base (an OpenSim `_forces.sto`), for
+    /// --heel-strike force:COLUMN>20N.
+    #[arg(long, value_name = "FILE")]
+    pub force_file: Option<PathBuf>,
     /// File type when the extension does not say: csv, tsv, txt, c3d, mot, normative.
     #[arg(long, value_name = "FORMAT", value_parser = option::<Format>)]
     pub input_format: Option<Format>,
@@ -96,6 +110,9 @@ pub(crate) struct SummarizeArgs {
     /// Gait-cycle duration for a normative table's angular speed (default 1.2 s).
     #[arg(long, value_name = "DURATION", value_parser = Time::parse)]
     pub cycle_time: Option<Time>,
+    /// Body mass of the recorded subject: moment columns in N m are divided by it.
+    #[arg(long, value_name = "MASS", value_parser = Mass::parse)]
+    pub subject_mass: Option<Mass>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -119,6 +136,7 @@ impl SummarizeArgs {
             max_gap: Some(self.max_gap),
             points: Some(self.points),
             cycle_time: self.cycle_time,
+            subject_mass: self.subject_mass,
         }
     }
 }
@@ -149,7 +167,22 @@ fn summarize(a: &SummarizeArgs) -> Result<(), CliError> {
     a.output.precheck()?;
     let bytes = read_input(&a.file, "gait file")?;
     let name = a.file.display().to_string();
-    let out = gait::summarize(&bytes, &name, &a.options())
+    let companion = |p: &Option<PathBuf>, flag: &str| {
+        p.as_ref()
+            .map(|p| Ok::<_, CliError>((p.display().to_string(), read_input(p, flag)?)))
+            .transpose()
+    };
+    let moments = companion(&a.moment_file, "--moment-file")?;
+    let forces = companion(&a.force_file, "--force-file")?;
+    let files = GaitFiles {
+        file: NamedBytes {
+            name: &name,
+            bytes: &bytes,
+        },
+        moment_file: named(&moments),
+        force_file: named(&forces),
+    };
+    let out = gait::summarize_files(&files, &a.options())
         .map_err(|e| CliError::from(limbkit::Error::from(e.spell_options(flag))))?
         .spell_options(flag);
     a.output.write(&study::gait::outputs(&out)?)?;
@@ -158,6 +191,14 @@ fn summarize(a: &SummarizeArgs) -> Result<(), CliError> {
         OutFormat::Table => print_summary(&out),
     }
     Ok(())
+}
+
+/// A companion file read by [`summarize`] as the library's [`NamedBytes`].
+fn named(f: &Option<(String, Vec<u8>)>) -> Option<NamedBytes<'_>> {
+    f.as_ref().map(|(name, bytes)| NamedBytes {
+        name: name.as_str(),
+        bytes: bytes.as_slice(),
+    })
 }
 
 fn print_summary(s: &GaitSummary) {

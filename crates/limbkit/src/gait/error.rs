@@ -10,7 +10,7 @@
 
 /// The option fields a gait message may refer to (the fields of [`super::GaitOptions`], as a
 /// study file spells them).
-pub const OPTION_FIELDS: [&str; 10] = [
+pub const OPTION_FIELDS: [&str; 11] = [
     "input_format",
     "time_column",
     "columns",
@@ -21,7 +21,13 @@ pub const OPTION_FIELDS: [&str; 10] = [
     "max_gap",
     "points",
     "cycle_time",
+    "subject_mass",
 ];
+
+/// The companion files of a gait file a message may refer to, as a study file spells them: the
+/// joint moments on the same time base (`moment_file`) and the force plates for heel strikes
+/// (`force_file`), see [`crate::gait::GaitFiles`]. Spelled by the caller like the options.
+pub const FILE_FIELDS: [&str; 2] = ["moment_file", "force_file"];
 
 /// Why a gait recording could not be read or analysed. Every variant is an input error.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -95,7 +101,8 @@ pub enum GaitError {
     /// used with this recording.
     #[error("{field}: {reason}")]
     Option {
-        /// The option's field (one of [`OPTION_FIELDS`]), or the caller's spelling of it after
+        /// The option's field (one of [`OPTION_FIELDS`] or [`FILE_FIELDS`]), or the caller's
+        /// spelling of it after
         /// [`GaitError::spell_options`].
         field: String,
         /// What is wrong and what would be accepted.
@@ -114,9 +121,13 @@ pub enum GaitError {
 }
 
 impl GaitError {
-    /// An [`GaitError::Option`] error about option `field` (one of [`OPTION_FIELDS`]).
+    /// An [`GaitError::Option`] error about option `field` (one of [`OPTION_FIELDS`] or
+    /// [`FILE_FIELDS`]).
     pub(crate) fn option(field: &str, reason: impl Into<String>) -> Self {
-        debug_assert!(OPTION_FIELDS.contains(&field), "{field} is not an option");
+        debug_assert!(
+            OPTION_FIELDS.contains(&field) || FILE_FIELDS.contains(&field),
+            "{field} is not an option"
+        );
         GaitError::Option {
             field: field.to_string(),
             reason: reason.into(),
@@ -207,15 +218,18 @@ impl GaitError {
     }
 }
 
-/// `text` with each option reference `` `field` `` (a field of [`OPTION_FIELDS`] in backquotes)
-/// replaced by `spell(field)`; other text, and backquoted words that are not options, unchanged.
+/// `text` with each option reference `` `field` `` (a field of [`OPTION_FIELDS`] or
+/// [`FILE_FIELDS`] in backquotes) replaced by `spell(field)`; other text, and backquoted words
+/// that are not options, unchanged.
 pub fn spell_references(text: &str, spell: &dyn Fn(&str) -> String) -> String {
     let mut out = String::with_capacity(text.len());
     let mut rest = text;
     while let Some(a) = rest.find('`') {
         let after = &rest[a + 1..];
         match after.find('`') {
-            Some(b) if OPTION_FIELDS.contains(&&after[..b]) => {
+            Some(b)
+                if OPTION_FIELDS.contains(&&after[..b]) || FILE_FIELDS.contains(&&after[..b]) =>
+            {
                 out.push_str(&rest[..a]);
                 out.push_str(&spell(&after[..b]));
                 rest = &after[b + 1..];

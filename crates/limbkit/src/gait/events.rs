@@ -12,10 +12,26 @@
 //!   heel_x − pelvis_x is the strict maximum of the samples within ±30 (the window is cut at
 //!   the ends of the record; the first and last samples are never events, as their neighbourhood
 //!   is unknown); toe-off = the same for the strict minimum of toe_x − pelvis_x.
+//! * **Knee angle** ([`knee_events`]): heel strike = the terminal-swing knee-extension minimum,
+//!   the first sample after a swing (a run of samples above [`KNEE_SWING_FRACTION`] of the
+//!   record's knee range, above the loading-response flexion, which reaches half the range in
+//!   some walkers) that is the smallest within ±[`KNEE_MIN_HALF_WINDOW_S`] (ties: the first);
+//!   one whose window runs past the record is not an event. It precedes the foot's contact: by
+//!   9–61 ms (mean 36 ms) against the force plate in the 13 of limbkit's 18 built-in Horst et
+//!   al. 2019 trials that record it (`tests/gait_horst.rs`). No toe-offs.
+//! * **Force, then knee angle** ([`knee_matched_strikes`]): heel strikes from the force
+//!   threshold where the foot lands on a plate, and the strikes the plates do not see (an
+//!   overground trial with one plate per foot) from the knee angle matched to a plate strike:
+//!   the knee over [`KNEE_TEMPLATE_S`] around the plate strike is the template, and the next
+//!   strike is the shift (whole samples, refined by a parabola through the three smallest
+//!   mismatches) that minimises the squared difference of the knee angle over that window,
+//!   among shifts within the stride bounds with exactly one swing between the two strikes.
+//!   Strides so found keep the plate's phase origin; their duration is measured by the knee.
 //! * **Times** and **stored** events are used as given, in the recording's time base.
 //!
-//! Event times are sample times for the force and kinematic detectors. No equation of the seed
-//! papers is implemented here; the detectors are those of the gait-analysis literature.
+//! Event times are sample times for the force, kinematic and knee-minimum detectors. No
+//! equation of the seed papers is implemented here; the detectors are those of the
+//! gait-analysis literature, except the knee-matched strikes, which are limbkit's (stated).
 
 use super::{EventKind, GaitError, Side};
 use crate::units::{Dimension, parse_list, parse_quantity};
@@ -26,12 +42,26 @@ pub const MIN_PHASE_S: f64 = 0.05;
 /// Half-width (samples) of the Zeni 2008 window.
 pub const ZENI_HALF_WINDOW: usize = 30;
 
+/// Half-width (s) of the window in which a terminal-swing knee minimum must be the smallest
+/// value ([`knee_events`]).
+pub const KNEE_MIN_HALF_WINDOW_S: f64 = 0.03;
+
+/// A swing, for the knee-angle detectors: the knee above this fraction of the record's knee
+/// range (0 = its smallest value, 1 = its largest).
+pub const KNEE_SWING_FRACTION: f64 = 0.75;
+
+/// The knee-angle template of [`knee_matched_strikes`]: from 50 ms before to 100 ms after the
+/// plate strike (s): terminal swing into loading response.
+pub const KNEE_TEMPLATE_S: (f64, f64) = (0.05, 0.10);
+
 /// How heel strikes (and toe-offs) are found: the `heel_strike` option.
 ///
 /// Syntax: `force:COLUMN>20N` (or `<` for a force that is negative in contact, e.g.
 /// `force:Fz1<-20N`; the unit is optional, bare = N), `times:t1,t2,..[;toe-off:t1,t2,..]`
 /// (units optional, bare = s), `kinematic` (Zeni 2008, needs `markers` with heel, toe and
-/// hip or pelvis), `events` (the foot-strike/foot-off events stored in a C3D file).
+/// hip or pelvis), `events` (the foot-strike/foot-off events stored in a C3D file), `knee`
+/// (the terminal-swing knee minimum), `force:COLUMN>20N+knee` (the force plate where the foot
+/// lands on one, the knee angle matched to a plate strike elsewhere).
 #[derive(Debug, Clone, PartialEq)]
 pub enum HeelStrikeSpec {
     /// Vertical-force threshold on a column.
@@ -54,6 +84,18 @@ pub enum HeelStrikeSpec {
     Kinematic,
     /// Events stored in the file.
     Stored,
+    /// The terminal-swing knee-extension minimum ([`knee_events`]).
+    Knee,
+    /// Vertical-force threshold on a column, and the strikes the plates miss from the knee
+    /// angle matched to a plate strike ([`knee_matched_strikes`]).
+    ForceKnee {
+        /// Column name.
+        column: String,
+        /// Threshold (N).
+        threshold_n: f64,
+        /// `true` for `>` (contact while above), `false` for `<`.
+        above: bool,
+    },
 }
 
 impl HeelStrikeSpec {
@@ -73,6 +115,15 @@ impl HeelStrikeSpec {
                 "kinematic (Zeni et al. 2008, heel and toe relative to the pelvis)".into()
             }
             HeelStrikeSpec::Stored => "events stored in the file".into(),
+            HeelStrikeSpec::Knee => "knee angle (terminal-swing extension minimum)".into(),
+            HeelStrikeSpec::ForceKnee {
+                column,
+                threshold_n,
+                above,
+            } => format!(
+                "force {column} {} {threshold_n} N, strikes off the plates from the knee angle matched to a plate strike",
+                if *above { ">" } else { "<" }
+            ),
         }
     }
 }
@@ -84,14 +135,21 @@ impl std::str::FromStr for HeelStrikeSpec {
         let opt = "heel_strike";
         let err = |reason: String| GaitError::option(opt, reason);
         let t = text.trim();
-        let usage = "use force:COLUMN>20N, times:t1,t2,..[;toe-off:t1,..], kinematic or events";
+        let usage = "use force:COLUMN>20N[+knee], times:t1,t2,..[;toe-off:t1,..], kinematic, knee or events";
         if t == "kinematic" {
             return Ok(HeelStrikeSpec::Kinematic);
         }
         if t == "events" {
             return Ok(HeelStrikeSpec::Stored);
         }
+        if t == "knee" {
+            return Ok(HeelStrikeSpec::Knee);
+        }
         if let Some(rest) = t.strip_prefix("force:") {
+            let (rest, knee) = match rest.trim_end().strip_suffix("+knee") {
+                Some(r) => (r, true),
+                None => (rest, false),
+            };
             let (k, above) = match (rest.rfind('>'), rest.rfind('<')) {
                 (Some(k), None) => (k, true),
                 (None, Some(k)) => (k, false),
@@ -107,10 +165,19 @@ impl std::str::FromStr for HeelStrikeSpec {
             }
             let threshold_n = parse_quantity(&rest[k + 1..], Dimension::Force)
                 .map_err(|e| err(format!("threshold: {e}")))?;
-            return Ok(HeelStrikeSpec::Force {
-                column: column.to_string(),
-                threshold_n,
-                above,
+            let column = column.to_string();
+            return Ok(if knee {
+                HeelStrikeSpec::ForceKnee {
+                    column,
+                    threshold_n,
+                    above,
+                }
+            } else {
+                HeelStrikeSpec::Force {
+                    column,
+                    threshold_n,
+                    above,
+                }
             });
         }
         if let Some(rest) = t.strip_prefix("times:") {
@@ -252,6 +319,211 @@ pub fn zeni_events(time_s: &[f64], heel_x: &[f64], toe_x: &[f64], pelvis_x: &[f6
             .into_iter()
             .map(|k| time_s[k])
             .collect(),
+    }
+}
+
+/// The swing level of a knee record: [`KNEE_SWING_FRACTION`] of its finite values' range (NaN
+/// for none).
+fn swing_level(v: &[f64]) -> f64 {
+    let (lo, hi) = v
+        .iter()
+        .filter(|x| x.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
+    lo + KNEE_SWING_FRACTION * (hi - lo)
+}
+
+/// Heel strikes from the knee flexion angle alone (see the module doc): the terminal-swing
+/// knee-extension minimum after each swing; before the record's first swing, the last but one
+/// window minimum (the last is mid-stance's), if there are two. `knee` in any angle unit
+/// (flexion positive), one value per time stamp.
+pub fn knee_events(time_s: &[f64], knee: &[f64]) -> GaitEvents {
+    let n = time_s.len().min(knee.len());
+    let mut ev = GaitEvents::default();
+    if n < 3 {
+        return ev;
+    }
+    let dt = (time_s[n - 1] - time_s[0]) / (n - 1) as f64;
+    let h = ((KNEE_MIN_HALF_WINDOW_S / dt).ceil() as usize).max(1);
+    let level = swing_level(&knee[..n]);
+    let above = |k: usize| knee[k].is_finite() && knee[k] > level;
+    // Window minima below the swing level whose whole window lies in the record.
+    let minima: Vec<usize> = (h..n.saturating_sub(h))
+        .filter(|&k| {
+            let v = knee[k];
+            v.is_finite()
+                && v < level
+                && (k - h..=k + h).all(|j| {
+                    j == k || knee[j].is_nan() || (j < k && knee[j] > v) || (j > k && knee[j] >= v)
+                })
+        })
+        .collect();
+    // Swings: runs of samples above the swing level, as (start, end) with end exclusive.
+    let mut swings: Vec<(usize, usize)> = Vec::new();
+    for k in (0..n).filter(|&k| above(k)) {
+        match swings.last_mut() {
+            Some(s) if s.1 == k => s.1 = k + 1,
+            _ => swings.push((k, k + 1)),
+        }
+    }
+    let Some(&(first_start, _)) = swings.first() else {
+        return ev;
+    };
+    let before: Vec<usize> = minima
+        .iter()
+        .copied()
+        .filter(|&k| k < first_start)
+        .collect();
+    if before.len() >= 2 {
+        ev.heel_strikes.push(time_s[before[before.len() - 2]]);
+    }
+    for (j, &(_, end)) in swings.iter().enumerate() {
+        let next = swings.get(j + 1).map_or(n, |s| s.0);
+        if let Some(&k) = minima.iter().find(|&&k| k >= end && k < next) {
+            ev.heel_strikes.push(time_s[k]);
+        }
+    }
+    ev
+}
+
+/// The heel strikes the force plates did not see, found from the knee angle matched to the
+/// plate strikes `anchors` (see the module doc), in time order, without the anchors. Each
+/// anchor's template searches forward up to the next anchor, the first one also backward to the
+/// record's start; a stride found lies within `min_stride_s`–`max_stride_s`. `knee` in any angle
+/// unit, one value per (uniform) time stamp.
+pub fn knee_matched_strikes(
+    time_s: &[f64],
+    knee: &[f64],
+    anchors: &[f64],
+    min_stride_s: f64,
+    max_stride_s: f64,
+) -> Vec<f64> {
+    let n = time_s.len().min(knee.len());
+    let mut out = Vec::new();
+    if n < 3 {
+        return out;
+    }
+    let m = Matcher {
+        t: &time_s[..n],
+        q: &knee[..n],
+        dt: (time_s[n - 1] - time_s[0]) / (n - 1) as f64,
+        level: swing_level(&knee[..n]),
+        stride: (min_stride_s, max_stride_s),
+    };
+    for (j, &a) in anchors.iter().enumerate() {
+        let Some(template) = m.template(a) else {
+            continue;
+        };
+        let limit = anchors.get(j + 1).copied().unwrap_or(f64::INFINITY);
+        let mut cur = a;
+        while let Some(next) = m.next(&template, a, cur, 1.0) {
+            if next >= limit - 0.5 * min_stride_s {
+                break;
+            }
+            out.push(next);
+            cur = next;
+        }
+        if j == 0 {
+            let mut cur = a;
+            while let Some(prev) = m.next(&template, a, cur, -1.0) {
+                out.push(prev);
+                cur = prev;
+            }
+        }
+    }
+    out.sort_by(f64::total_cmp);
+    out
+}
+
+/// The record [`knee_matched_strikes`] searches.
+struct Matcher<'a> {
+    t: &'a [f64],
+    q: &'a [f64],
+    dt: f64,
+    /// The swing level ([`KNEE_SWING_FRACTION`] of the knee range).
+    level: f64,
+    stride: (f64, f64),
+}
+
+impl Matcher<'_> {
+    /// Indices of the samples within [`KNEE_TEMPLATE_S`] of `anchor` (at least 3, all finite).
+    fn template(&self, anchor: f64) -> Option<Vec<usize>> {
+        let (before, after) = KNEE_TEMPLATE_S;
+        let w: Vec<usize> = (0..self.t.len())
+            .filter(|&i| self.t[i] >= anchor - before - 1e-9 && self.t[i] <= anchor + after + 1e-9)
+            .collect();
+        (w.len() >= 3 && w.iter().all(|&i| self.q[i].is_finite())).then_some(w)
+    }
+
+    /// Sample index nearest time `t`.
+    fn index(&self, t: f64) -> isize {
+        ((t - self.t[0]) / self.dt).round() as isize
+    }
+
+    /// Upward crossings of the swing level strictly between sample indices `a` < `b`.
+    fn swings_between(&self, a: isize, b: isize) -> usize {
+        let (a, b) = (a.max(0) as usize, (b.max(0) as usize).min(self.t.len()));
+        (a + 1..b)
+            .filter(|&k| self.q[k] > self.level && self.q[k - 1] <= self.level)
+            .count()
+    }
+
+    /// Squared mismatch of the template shifted by `k` samples, if it fits in the record.
+    fn cost(&self, w: &[usize], k: isize) -> Option<f64> {
+        let mut c = 0.0;
+        for &i in w {
+            let j = i as isize + k;
+            let v = *self.q.get(usize::try_from(j).ok()?)?;
+            if !v.is_finite() {
+                return None;
+            }
+            c += (v - self.q[i]).powi(2);
+        }
+        Some(c)
+    }
+
+    /// The strike one stride from `cur` in direction `dir` (+1 later, −1 earlier): the best
+    /// shift of the template of `anchor` with exactly one swing between `cur` and it.
+    fn next(&self, w: &[usize], anchor: f64, cur: f64, dir: f64) -> Option<f64> {
+        let (lo, hi) = self.stride;
+        let k_cur = ((cur - anchor) / self.dt).round() as isize;
+        let k_lo = (lo / self.dt).ceil() as isize;
+        let k_hi = (hi / self.dt).floor() as isize;
+        let i_cur = self.index(cur);
+        let mut costs: Vec<(isize, f64)> = Vec::new();
+        for step in k_lo..=k_hi {
+            let k = k_cur + if dir > 0.0 { step } else { -step };
+            let i = self.index(anchor) + k;
+            let swings = if dir > 0.0 {
+                self.swings_between(i_cur, i)
+            } else {
+                self.swings_between(i, i_cur)
+            };
+            if swings > 1 {
+                break;
+            }
+            if swings == 1 {
+                if let Some(c) = self.cost(w, k) {
+                    costs.push((k, c));
+                }
+            }
+        }
+        costs.sort_by_key(|c| c.0);
+        let b = (0..costs.len()).min_by(|&x, &y| costs[x].1.total_cmp(&costs[y].1))?;
+        // The minimum must have a fitted neighbour on both sides (else it may lie beyond).
+        let (l, r) = (costs.get(b.checked_sub(1)?)?, costs.get(b + 1)?);
+        let (k, c) = costs[b];
+        if l.0 != k - 1 || r.0 != k + 1 {
+            return None;
+        }
+        let den = l.1 - 2.0 * c + r.1;
+        let delta = if den > 0.0 {
+            (0.5 * (l.1 - r.1) / den).clamp(-0.5, 0.5)
+        } else {
+            0.0
+        };
+        Some(anchor + (k as f64 + delta) * self.dt)
     }
 }
 

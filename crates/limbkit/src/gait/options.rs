@@ -3,7 +3,7 @@
 //!
 //! Every option is optional; [`crate::gait::summarize`] fills in the defaults (right leg, no
 //! filtering, 0.1 s longest filled gap, 101 points, [`super::summary::DEFAULT_CYCLE_TIME_S`]
-//! for a normative table). Each option's type parses from text (`FromStr`: the CLI's
+//! for a normative table, no subject mass: moments must then be given per kg). Each option's type parses from text (`FromStr`: the CLI's
 //! `value_parser`), and [`GaitOptions`] deserializes from a table whose keys are the field names
 //! (a study file), its values the same text (quantities as numbers in SI or strings with a unit).
 //! Errors name the field (`heel_strike`), see [`super::error`]. No equation of the seed papers is
@@ -22,7 +22,7 @@ use super::filter::LowPass;
 use super::read::{Format, ReadOptions};
 use super::summary::{AnalysisOptions, ColumnSpec};
 use super::{GaitError, Side};
-use crate::units::{Frequency, Time};
+use crate::units::{Frequency, Mass, Time};
 
 /// The options of a gait summary (the flags of `limbkit gait summarize`, the keys of a study
 /// file's gait table). `None` (or empty) = the default, stated per field.
@@ -52,12 +52,15 @@ pub struct GaitOptions {
     /// Gait-cycle duration (s) for a normative table's angular speed; default
     /// [`super::summary::DEFAULT_CYCLE_TIME_S`], said in the summary's warnings.
     pub cycle_time: Option<Time>,
+    /// Body mass of the recorded subject (kg): moment columns in N·m (an OpenSim `_ID.sto`)
+    /// are divided by it to N·m/kg. Default none: a moment column must be per kg.
+    pub subject_mass: Option<Mass>,
 }
 
 impl GaitOptions {
     /// The field names, as a study file spells them (the keys [`GaitOptions`] deserializes
     /// from).
-    pub const FIELDS: [&'static str; 10] = OPTION_FIELDS;
+    pub const FIELDS: [&'static str; 11] = OPTION_FIELDS;
 
     /// The options that are given (not left to their default), by field name, in
     /// [`GaitOptions::FIELDS`] order.
@@ -73,6 +76,7 @@ impl GaitOptions {
             self.max_gap.is_some(),
             self.points.is_some(),
             self.cycle_time.is_some(),
+            self.subject_mass.is_some(),
         ];
         Self::FIELDS
             .iter()
@@ -97,6 +101,7 @@ impl GaitOptions {
             markers: self.markers.clone(),
             heel_strike: self.heel_strike.clone(),
             lowpass: self.lowpass,
+            subject_mass_kg: self.subject_mass.map(Mass::si),
             ..AnalysisOptions::default()
         };
         if let Some(p) = self.points {
@@ -108,13 +113,22 @@ impl GaitOptions {
         opts
     }
 
-    /// Checks what can be checked before reading a file: a longest gap that is not negative.
+    /// Checks what can be checked before reading a file: a longest gap that is not negative, a
+    /// subject mass that is positive.
     ///
     /// # Errors
-    /// [`GaitError::Option`] (`max_gap`).
+    /// [`GaitError::Option`] (`max_gap`, `subject_mass`).
     pub fn check(&self) -> Result<(), GaitError> {
-        match self.max_gap.map(Time::si) {
-            Some(g) if g < 0.0 => Err(GaitError::option("max_gap", format!("{g} s is negative"))),
+        if let Some(g) = self.max_gap.map(Time::si) {
+            if g < 0.0 {
+                return Err(GaitError::option("max_gap", format!("{g} s is negative")));
+            }
+        }
+        match self.subject_mass.map(Mass::si) {
+            Some(m) if !(m.is_finite() && m > 0.0) => Err(GaitError::option(
+                "subject_mass",
+                format!("{m} kg is not a positive mass"),
+            )),
             _ => Ok(()),
         }
     }
@@ -148,6 +162,7 @@ impl GaitOptions {
             "max_gap" => self.max_gap = Some(map.next_value()?),
             "points" => self.points = Some(map.next_value()?),
             "cycle_time" => self.cycle_time = Some(map.next_value()?),
+            "subject_mass" => self.subject_mass = Some(map.next_value()?),
             other => return Err(de::Error::unknown_field(other, &Self::FIELDS)),
         }
         Ok(())
@@ -229,7 +244,7 @@ mod tests {
         let text = "[gait]\nmarkers = \"leg2d,unit=m\"\nheel_strike = \"force:FP2.ForY>20N\"\n\
                     side = \"left\"\nlowpass = \"6 Hz\"\nmax_gap = \"50 ms\"\npoints = 51\n\
                     columns = [\"knee_moment=knee_moment_n_m_per_kg\"]\ninput_format = \"txt\"\n\
-                    time_column = \"TimeStamp\"\ncycle_time = 1.1\n";
+                    time_column = \"TimeStamp\"\ncycle_time = 1.1\nsubject_mass = \"68.9 kg\"\n";
         let o = crate::config::parse_toml::<File>(text, "t.toml")
             .unwrap()
             .gait;
@@ -241,6 +256,7 @@ mod tests {
         let a = o.analysis();
         assert_eq!((a.side, a.n_points), (Side::Left, 51));
         assert!((a.bounds.max_gap_s - 0.05).abs() < 1e-15);
+        assert_eq!(a.subject_mass_kg, Some(68.9));
         assert_eq!(o.read_options().time_column.as_deref(), Some("TimeStamp"));
         assert_eq!(GaitOptions::default().given(), Vec::<&str>::new());
         assert_eq!(
@@ -269,5 +285,12 @@ mod tests {
         .check()
         .unwrap_err();
         assert_eq!(e.to_string(), "max_gap: -0.1 s is negative");
+        let e = GaitOptions {
+            subject_mass: Some(Mass::from_si(0.0)),
+            ..GaitOptions::default()
+        }
+        .check()
+        .unwrap_err();
+        assert_eq!(e.field(), Some("subject_mass"), "{e}");
     }
 }

@@ -266,6 +266,57 @@ impl Recording {
         }
     }
 
+    /// This recording with the channels of `other` added, which must be on the same time base
+    /// (as many samples, each time stamp within 1 % of a sample interval): an OpenSim
+    /// inverse-dynamics `.sto` beside its inverse-kinematics `.mot`. `field` names the option
+    /// that gave `other` (`moment_file`), for the error.
+    ///
+    /// # Errors
+    /// [`GaitError::Option`] (`field`) for another time base or a channel name both have.
+    pub fn with_channels_of(mut self, other: Recording, field: &str) -> Result<Self, GaitError> {
+        let n = self.len();
+        let tol = 0.01 / self.rate_hz;
+        let span = |r: &Recording| {
+            format!(
+                "{} samples from {} s to {} s",
+                r.len(),
+                r.time_s[0],
+                r.time_s[r.len() - 1]
+            )
+        };
+        let same = other.len() == n
+            && self
+                .time_s
+                .iter()
+                .zip(&other.time_s)
+                .all(|(a, b)| (a - b).abs() <= tol);
+        if !same {
+            return Err(GaitError::option(
+                field,
+                format!(
+                    "{}: not on the time base of {} ({}; it has {}); export both from the same trial",
+                    other.source,
+                    self.source,
+                    span(&self),
+                    span(&other)
+                ),
+            ));
+        }
+        for c in other.channels {
+            if self.channels.iter().any(|d| d.name == c.name) {
+                return Err(GaitError::option(
+                    field,
+                    format!(
+                        "{}: column '{}' is in {} too",
+                        other.source, c.label, self.source
+                    ),
+                ));
+            }
+            self.channels.push(c);
+        }
+        Ok(self)
+    }
+
     /// The channel labels, comma-separated (for messages).
     pub fn column_list(&self) -> String {
         let mut s: Vec<&str> = self.channels.iter().map(|c| c.label.as_str()).collect();
@@ -339,6 +390,17 @@ impl Recording {
         }
         Ok(channel.values.iter().map(|v| v * factor).collect())
     }
+}
+
+/// One walking trial: the recording its strides are cut from (angles, and moments on the same
+/// time base) and, optionally, a force-plate recording on its own time base (an OpenSim
+/// `_forces.sto` at the plates' rate), where a `force:` heel-strike column is looked up.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trial {
+    /// Angles (and moments), one time base.
+    pub recording: Recording,
+    /// Force plates, if given (their own time base, the same clock).
+    pub forces: Option<Recording>,
 }
 
 /// What a channel measures, for unit conversion to SI.

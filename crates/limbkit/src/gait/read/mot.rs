@@ -4,10 +4,14 @@
 //! degrees or radians; absent = radians, OpenSim's default for `.sto`) and, optionally,
 //! `nRows=N` / `datarows N` (checked against the rows read, to catch a truncated file). Then a
 //! line of column labels and tab- or whitespace-separated rows. The time column is `time`.
-//! Every other column is given the angle unit of `inDegrees`: `.mot` columns are model
-//! coordinates, and limbkit reads only rotational ones (joint angles) from them. Check the sign
-//! of your model's knee coordinate (the `columns` item `knee=-knee_angle_r:deg` negates it).
-//! No equation of the seed papers is implemented here.
+//!
+//! Units follow OpenSim's column names ([`column_unit`]): an inverse-dynamics generalized force
+//! `*_moment` (or `*_torque`) is in N·m and `*_force` in N; a force-plate column
+//! `ground_force_*_v*` is a force (N), `ground_force_*_p*` a centre of pressure (m),
+//! `ground_moment_*`/`ground_torque_*` a moment (N·m); a translational coordinate `*_tx|_ty|_tz`
+//! is in m. Every other column is a rotational model coordinate with the angle unit of
+//! `inDegrees`. Check the sign of your model's knee coordinate (the `columns` item
+//! `knee=-knee_angle_r:deg` negates it). No equation of the seed papers is implemented here.
 
 use super::text::{Delimiter, ReadOptions, Table, cell, perr, to_recording, utf8};
 use crate::gait::error::GaitError;
@@ -110,13 +114,14 @@ pub fn read(bytes: &[u8], name: &str, opts: &ReadOptions) -> Result<Recording, G
             ));
         }
     }
-    let unit = if in_degrees { "deg" } else { "rad" };
+    let angle_unit = if in_degrees { "deg" } else { "rad" };
     let labels = labels
         .into_iter()
         .map(|l| {
             if l.eq_ignore_ascii_case("time") {
                 l
             } else {
+                let unit = column_unit(&l, angle_unit);
                 format!("{l} [{unit}]")
             }
         })
@@ -131,6 +136,33 @@ pub fn read(bytes: &[u8], name: &str, opts: &ReadOptions) -> Result<Recording, G
         opts.time_column = Some("time".into());
     }
     to_recording(table, name, &opts, Vec::new())
+}
+
+/// The unit of an OpenSim column called `label` (see the module doc): N·m, N or m by
+/// OpenSim's naming of generalized forces, force-plate columns and translations, else
+/// `angle_unit` (`deg` or `rad`, from `inDegrees`).
+pub fn column_unit(label: &str, angle_unit: &'static str) -> &'static str {
+    let l = label.to_ascii_lowercase();
+    let plate = l.contains("ground_force") || l.starts_with("force") || l.contains("_force_");
+    if l.contains("ground_moment") || l.contains("ground_torque") {
+        "N m"
+    } else if plate
+        && (l.contains("_p_") || l.ends_with("_px") || l.ends_with("_py") || l.ends_with("_pz"))
+    {
+        "m"
+    } else if plate
+        && (l.contains("_v_") || l.ends_with("_vx") || l.ends_with("_vy") || l.ends_with("_vz"))
+    {
+        "N"
+    } else if l.ends_with("_moment") || l.ends_with("_torque") {
+        "N m"
+    } else if l.ends_with("_force") {
+        "N"
+    } else if l.ends_with("_tx") || l.ends_with("_ty") || l.ends_with("_tz") {
+        "m"
+    } else {
+        angle_unit
+    }
 }
 
 #[cfg(test)]
@@ -148,5 +180,28 @@ mod tests {
         assert!(e.to_string().contains("truncated"), "{e}");
         let e = read(b"time\tknee\n0\t1\n", "w.mot", &ReadOptions::default()).unwrap_err();
         assert!(e.to_string().contains("endheader"), "{e}");
+    }
+
+    #[test]
+    fn opensim_column_names_carry_their_units() {
+        let t = "ID\ninDegrees=no\nendheader\ntime\tknee_angle_r_moment\tknee_angle_r_beta_force\tpelvis_tx\tknee_angle_r\n0\t-4\t1\t0.5\t0.1\n0.004\t-3\t1\t0.5\t0.2\n";
+        let r = read(t.as_bytes(), "w_ID.sto", &ReadOptions::default()).unwrap();
+        let units: Vec<_> = r
+            .channels
+            .iter()
+            .map(|c| c.unit.as_deref().unwrap())
+            .collect();
+        assert_eq!(units, ["N m", "N", "m", "rad"]);
+        for (label, unit) in [
+            ("ground_force_1_v_2", "N"),
+            ("ground_force_vy", "N"),
+            ("1_ground_force_px", "m"),
+            ("ground_force_2_p_1", "m"),
+            ("ground_moment_1_m_2", "N m"),
+            ("1_ground_torque_y", "N m"),
+            ("hip_flexion_r", "deg"),
+        ] {
+            assert_eq!(column_unit(label, "deg"), unit, "{label}");
+        }
     }
 }

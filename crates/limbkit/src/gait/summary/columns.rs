@@ -5,13 +5,16 @@
 
 use crate::gait::error::GaitError;
 use crate::gait::recording::{Channel, Joint, Recording, Side, SignalKind, side_of};
+use crate::units::Dimension;
 
 /// What a column option (`columns`) assigns: a joint angle or a joint moment per kg.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ColumnRole {
     /// Joint angle (flexion/dorsiflexion +).
     Angle(Joint),
-    /// Joint moment per body mass (N·m/kg, flexion/dorsiflexion +).
+    /// Joint moment per body mass (N·m/kg, flexion/dorsiflexion +; internal net moment, so the
+    /// knee's loading-response extensor moment is negative). A column in N·m is divided by the
+    /// `subject_mass` option.
     Moment(Joint),
 }
 
@@ -69,7 +72,12 @@ impl std::str::FromStr for ColumnSpec {
                 ColumnRole::Angle(_) => SignalKind::Angle,
                 ColumnRole::Moment(_) => SignalKind::MomentPerMass,
             };
-            kind.factor(u).map_err(|e| err(format!("{key}: {e}")))?;
+            // A moment in N·m is accepted: the `subject_mass` option divides it.
+            let torque =
+                kind == SignalKind::MomentPerMass && Dimension::Torque.factor_of(u).is_some();
+            if !torque {
+                kind.factor(u).map_err(|e| err(format!("{key}: {e}")))?;
+            }
         }
         Ok(Self {
             role,
@@ -89,7 +97,7 @@ pub(super) fn auto_column(
 ) -> Result<Option<&Channel>, GaitError> {
     let j = joint.name();
     let excluded = [
-        "sd", "std", "vel", "speed", "power", "force", "_x", "_y", "_z", "pos",
+        "sd", "std", "vel", "speed", "power", "force", "_x", "_y", "_z", "pos", "beta",
     ];
     let mut cands: Vec<(&Channel, u8)> = Vec::new();
     for c in &rec.channels {
@@ -114,14 +122,19 @@ pub(super) fn auto_column(
         } else {
             SignalKind::Angle
         };
+        // A moment in N·m (divided by `subject_mass` later) ranks after one per kg.
+        let mut torque = false;
         if let Some(u) = &c.unit {
-            if kind.factor(u).is_err() {
+            torque = moment && Dimension::Torque.factor_of(u).is_some();
+            if kind.factor(u).is_err() && !torque {
                 continue;
             }
         } else if moment {
             continue;
         }
-        let prio = if moment || l.contains("flex") || l.contains("dorsi") {
+        let prio = if torque {
+            1
+        } else if moment || l.contains("flex") || l.contains("dorsi") {
             0
         } else {
             1
@@ -166,7 +179,17 @@ mod tests {
         assert_eq!(c.unit.as_deref(), Some("deg"));
         let c: ColumnSpec = "knee_moment=M:N m/kg".parse().unwrap();
         assert_eq!(c.role, ColumnRole::Moment(Joint::Knee));
-        for bad in ["knee", "elbow=x", "knee=", "knee=x:N", "knee_moment=x:N m"] {
+        // A moment in N·m is accepted (the `subject_mass` option divides it).
+        let c: ColumnSpec = "knee_moment=knee_angle_r_moment:N m".parse().unwrap();
+        assert_eq!(c.unit.as_deref(), Some("N m"));
+        for bad in [
+            "knee",
+            "elbow=x",
+            "knee=",
+            "knee=x:N",
+            "knee_moment=x:N",
+            "knee=x:N m",
+        ] {
             let e = bad.parse::<ColumnSpec>().unwrap_err();
             assert!(e.to_string().starts_with("columns: "), "{bad}: {e}");
             assert_eq!(e.field(), Some("columns"), "{bad}: {e}");

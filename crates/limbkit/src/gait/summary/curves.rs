@@ -8,7 +8,7 @@ use super::strides::Signal;
 use super::{
     Curves, DesignTargets, MeanCurve, MomentDemand, MomentSource, PeriodicCurve, StrideSummary,
 };
-use crate::gait::recording::{Recording, Side};
+use crate::gait::recording::Side;
 
 /// Mean ± SD (sample SD, n − 1) of each signal at each of the `n` grid points, in the output
 /// units; `normalized[signal][stride]` are the normalised curves of the included strides.
@@ -69,10 +69,10 @@ impl StrideFigures {
     }
 }
 
-/// The design targets of a recording's summary: the knee curve and speed (SI) over a cycle of
+/// The design targets of a summary of `source`: the knee curve and speed (SI) over a cycle of
 /// `cycle_time_s` (the mean stride), and the knee moment demand.
 pub(super) fn design_targets(
-    rec: &Recording,
+    source: &str,
     side: Side,
     curves: &Curves,
     strides: &[StrideSummary],
@@ -91,11 +91,11 @@ pub(super) fn design_targets(
             .collect::<Option<Vec<f64>>>()
     };
     let knee_moment = match (curves.get("knee_moment"), strides.first()) {
-        (Some(_), Some(_)) => measured_demand(rec, strides, channels_used),
+        (Some(_), Some(_)) => measured_demand(source, strides, channels_used),
         _ => MomentDemand::normative_walking(),
     };
     DesignTargets {
-        source: format!("{} ({side} leg, {} strides)", rec.source, strides.len()),
+        source: format!("{source} ({side} leg, {} strides)", strides.len()),
         n_strides: strides.len(),
         knee: PeriodicCurve {
             unit: "rad",
@@ -118,7 +118,7 @@ pub(super) fn design_targets(
 /// The measured knee moment demand: mean, smallest and largest over the strides of the
 /// per-stride peak |knee moment| (N·m/kg).
 fn measured_demand(
-    rec: &Recording,
+    source: &str,
     strides: &[StrideSummary],
     channels_used: &[(String, String)],
 ) -> MomentDemand {
@@ -140,7 +140,7 @@ fn measured_demand(
         low_n_m_per_kg: peaks.iter().copied().fold(f64::INFINITY, f64::min),
         high_n_m_per_kg: peaks.iter().copied().fold(f64::NEG_INFINITY, f64::max),
         source: MomentSource::Measured {
-            dataset: format!("{}, {column}", rec.source),
+            dataset: format!("{source}, {column}"),
             n_strides: strides.len(),
         },
     }

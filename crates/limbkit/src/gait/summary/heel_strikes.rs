@@ -1,6 +1,7 @@
 //! Step 4 of the pipeline: the heel-strike method (the `heel_strike` option, else the events
-//! stored in the file), the events it finds ([`crate::gait::events`]) and the heel strikes
-//! within the recording. No equation of the seed papers is implemented here.
+//! stored in the file), the events it finds ([`crate::gait::events`]: the force column in the
+//! trial's force recording if it has one, else in the recording) and the heel strikes within
+//! the recording. No equation of the seed papers is implemented here.
 
 use super::AnalysisOptions;
 use crate::gait::angles::{PlanarMarkers, Role};
@@ -26,36 +27,84 @@ pub(super) fn method(rec: &Recording, opts: &AnalysisOptions) -> Result<HeelStri
         None => Err(GaitError::option(
             "heel_strike",
             format!(
-                "{} stores no {side} heel-strike events; choose a method: force:COLUMN>20N, times:t1,t2,.., or kinematic (with `markers`)",
+                "{} stores no {side} heel-strike events; choose a method: force:COLUMN>20N (with `force_file` if the force plates are in a file of their own; force:COLUMN>20N+knee for strikes off the plates), times:t1,t2,.., knee, or kinematic (with `markers`)",
                 rec.source
             ),
         )),
     }
 }
 
-/// Heel strikes and toe-offs by `method`; `tracks` are the marker tracks of the side (for the
-/// kinematic detector). Assumptions taken are pushed onto `warnings`.
+/// What the heel-strike detectors read from one trial.
+pub(super) struct Sources<'a> {
+    /// The recording the strides are cut from.
+    pub rec: &'a Recording,
+    /// The trial's force recording (own time base), if any.
+    pub forces: Option<&'a Recording>,
+    /// The marker tracks of the side (for the kinematic detector).
+    pub tracks: Option<&'a PlanarMarkers>,
+    /// Knee flexion per sample of `rec` (rad).
+    pub knee: &'a [f64],
+}
+
+/// The force events of `column` (in the force recording if there is one, else in `rec`):
+/// the time axis and events of the recording it is in.
+fn force(
+    src: &Sources<'_>,
+    column: &str,
+    threshold_n: f64,
+    above: bool,
+) -> Result<GaitEvents, GaitError> {
+    let rec = src.forces.unwrap_or(src.rec);
+    let ch = rec.require(column, "vertical force for `heel_strike`")?;
+    let f = rec.si(ch, SignalKind::Force, None)?;
+    Ok(events::force_events(&rec.time_s, &f, threshold_n, above))
+}
+
+/// Heel strikes and toe-offs by `method`. Assumptions taken are pushed onto `warnings`.
 ///
 /// # Errors
 /// [`GaitError::MissingColumn`] for a force column that is not there, unit errors of it;
 /// [`GaitError::Option`] (`heel_strike`) for kinematic detection without heel and toe markers.
 pub(super) fn detect(
-    rec: &Recording,
+    src: &Sources<'_>,
     opts: &AnalysisOptions,
     method: &HeelStrikeSpec,
-    tracks: Option<&PlanarMarkers>,
     warnings: &mut Vec<String>,
 ) -> Result<GaitEvents, GaitError> {
-    let side = opts.side;
+    let (rec, side) = (src.rec, opts.side);
     Ok(match method {
         HeelStrikeSpec::Force {
             column,
             threshold_n,
             above,
+        } => force(src, column, *threshold_n, *above)?,
+        HeelStrikeSpec::ForceKnee {
+            column,
+            threshold_n,
+            above,
         } => {
-            let ch = rec.require(column, "vertical force for `heel_strike`")?;
-            let f = rec.si(ch, SignalKind::Force, None)?;
-            events::force_events(&rec.time_s, &f, *threshold_n, *above)
+            let mut ev = force(src, column, *threshold_n, *above)?;
+            let b = &opts.bounds;
+            let more = events::knee_matched_strikes(
+                &rec.time_s,
+                src.knee,
+                &ev.heel_strikes,
+                b.min_duration_s,
+                b.max_duration_s,
+            );
+            if !more.is_empty() {
+                warnings.push(format!(
+                    "{} heel strike(s) off the force plates taken from the knee angle, matched to a plate strike",
+                    more.len()
+                ));
+            }
+            ev.heel_strikes.extend(more);
+            ev.heel_strikes.sort_by(f64::total_cmp);
+            ev
+        }
+        HeelStrikeSpec::Knee => {
+            warnings.push("heel strikes at the terminal-swing knee minimum, which comes before the foot's contact (tens of ms); a force plate places them better".into());
+            events::knee_events(&rec.time_s, src.knee)
         }
         HeelStrikeSpec::Times {
             heel_strikes,
@@ -65,7 +114,7 @@ pub(super) fn detect(
             toe_offs: toe_offs.clone(),
         },
         HeelStrikeSpec::Stored => events::stored_events(&rec.events, side),
-        HeelStrikeSpec::Kinematic => kinematic(rec, opts, tracks, warnings)?,
+        HeelStrikeSpec::Kinematic => kinematic(rec, opts, src.tracks, warnings)?,
     })
 }
 

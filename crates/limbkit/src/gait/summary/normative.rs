@@ -68,6 +68,7 @@ impl GaitSummary {
         }
         Ok(Self {
             source: table.source.clone(),
+            trials: Vec::new(),
             side: Side::Right,
             sample_rate_hz: f64::NAN,
             lowpass_hz: None,

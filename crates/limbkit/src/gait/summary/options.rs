@@ -1,5 +1,5 @@
 //! The options of the pipeline on a recording, [`AnalysisOptions`]: side, columns, markers,
-//! heel-strike method, low-pass, grid points, stride bounds. No equation of the seed papers is
+//! heel-strike method, low-pass, grid points, stride bounds, subject mass. No equation of the seed papers is
 //! implemented here.
 
 use super::ColumnSpec;
@@ -29,6 +29,9 @@ pub struct AnalysisOptions {
     pub bounds: StrideBounds,
     /// Fewest included strides accepted (default 1).
     pub min_strides: usize,
+    /// Body mass of the recorded subject (kg), dividing moment columns in N·m to N·m/kg;
+    /// `None` = moment columns must be per kg.
+    pub subject_mass_kg: Option<f64>,
 }
 
 impl Default for AnalysisOptions {
@@ -42,6 +45,7 @@ impl Default for AnalysisOptions {
             n_points: DEFAULT_POINTS,
             bounds: StrideBounds::default(),
             min_strides: 1,
+            subject_mass_kg: None,
         }
     }
 }

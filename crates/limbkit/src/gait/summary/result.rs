@@ -14,7 +14,9 @@ use crate::gait::stride::ExcludedStride;
 /// One stride's figures (angles in degrees, times in seconds).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StrideSummary {
-    /// Heel strike that starts the stride (s).
+    /// The trial it comes from: an index into [`GaitSummary::trials`] (0 for one recording).
+    pub trial: usize,
+    /// Heel strike that starts the stride (s, on its trial's time axis).
     pub t_start_s: f64,
     /// Next heel strike of the same side (s).
     pub t_end_s: f64,
@@ -87,8 +89,11 @@ impl Serialize for Curves {
 /// summarize` prints as JSON.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct GaitSummary {
-    /// The input file.
+    /// The input file (or the name of the set of trials).
     pub source: String,
+    /// The recordings the strides come from, in order (one for a single file, none for a
+    /// normative table).
+    pub trials: Vec<String>,
     /// The leg analysed.
     pub side: Side,
     /// Sample rate (Hz).
@@ -105,9 +110,9 @@ pub struct GaitSummary {
     pub channels: Vec<(String, String)>,
     /// What "hip" is measured against, if computed from markers.
     pub hip_reference: Option<HipReference>,
-    /// Heel strikes found (s).
+    /// Heel strikes found (s), of every trial in trial order.
     pub heel_strikes_s: Vec<f64>,
-    /// Toe-offs found (s).
+    /// Toe-offs found (s), of every trial in trial order.
     pub toe_offs_s: Vec<f64>,
     /// Included strides.
     pub strides: Vec<StrideSummary>,

@@ -2,14 +2,66 @@
 //! from angle columns) and moments per kg, gap-filled up to the longest fillable gap and, only
 //! if asked, low-pass filtered ([`crate::gait::filter::LowPass`]: on marker coordinates before
 //! the angles, or on angle columns; moment columns are used as given, inverse-dynamics output
-//! being filtered already). No equation of the seed papers is implemented here.
+//! being filtered already; a moment column in N·m is divided by the subject's mass). No
+//! equation of the seed papers is implemented here.
 
 use super::columns::auto_column;
 use super::{AnalysisOptions, ColumnRole};
 use crate::gait::angles::{self, HipReference, MarkerSpec, PlanarMarkers, Role};
 use crate::gait::error::GaitError;
 use crate::gait::filter::{self, Gap};
-use crate::gait::recording::{Joint, Recording, SignalKind};
+use crate::gait::recording::{Channel, Joint, Recording, SignalKind};
+use crate::units::Dimension;
+
+/// A moment column per kg (N·m/kg): as declared, or, for a column in N·m (an OpenSim `_ID.sto`),
+/// divided by the recorded subject's body mass `subject_mass_kg` (returned with the values when
+/// it was used).
+///
+/// # Errors
+/// [`GaitError::Option`] (`subject_mass`) for a column in N·m without a subject mass;
+/// [`GaitError::Unit`] for a declared unit that contradicts the file's; as [`Recording::si`].
+fn moment_per_kg(
+    rec: &Recording,
+    ch: &Channel,
+    declared: Option<&str>,
+    subject_mass_kg: Option<f64>,
+) -> Result<(Vec<f64>, Option<f64>), GaitError> {
+    let unit = declared.or(ch.unit.as_deref());
+    let Some((u, to_n_m)) = unit.and_then(|u| Dimension::Torque.factor_of(u).map(|f| (u, f)))
+    else {
+        return Ok((rec.si(ch, SignalKind::MomentPerMass, declared)?, None));
+    };
+    if let (Some(d), Some(f)) = (declared, ch.unit.as_deref()) {
+        if Dimension::Torque.factor_of(f) != Some(to_n_m) {
+            return Err(GaitError::Unit {
+                source_name: rec.source.clone(),
+                column: ch.label.clone(),
+                reason: format!(
+                    "the file declares the unit '{f}', but '{d}' was given in the options"
+                ),
+            });
+        }
+    }
+    let Some(mass) = subject_mass_kg else {
+        return Err(GaitError::option(
+            "subject_mass",
+            format!(
+                "{}: column '{}' is a moment in {u}, not per kg; give the recorded subject's body mass to divide it by",
+                rec.source, ch.label
+            ),
+        ));
+    };
+    if !ch.values.iter().any(|v| v.is_finite()) {
+        return Err(GaitError::AllNaN {
+            source_name: rec.source.clone(),
+            column: ch.label.clone(),
+        });
+    }
+    Ok((
+        ch.values.iter().map(|v| v * to_n_m / mass).collect(),
+        Some(mass),
+    ))
+}
 
 /// Unfilled gaps of a signal, as time intervals, for exclusion messages.
 fn gap_times(rec: &Recording, gaps: &[Gap]) -> Vec<(f64, f64)> {
@@ -184,7 +236,11 @@ impl JointSeries {
                         None => continue,
                     },
                 };
-                let mut v = rec.si(ch, kind, unit)?;
+                let (mut v, per_kg_of) = if moment {
+                    moment_per_kg(rec, ch, unit, opts.subject_mass_kg)?
+                } else {
+                    (rec.si(ch, kind, unit)?, None)
+                };
                 if negate {
                     v.iter_mut().for_each(|x| *x = -*x);
                 }
@@ -204,7 +260,12 @@ impl JointSeries {
                 channels_used.retain(|(k, _)| *k != key);
                 channels_used.push((
                     key,
-                    format!("column {}{}", if negate { "−" } else { "" }, ch.label),
+                    format!(
+                        "column {}{}{}",
+                        if negate { "−" } else { "" },
+                        ch.label,
+                        per_kg_of.map_or(String::new(), |m| format!(" ÷ {m} kg"))
+                    ),
                 ));
                 *slot = Some(v);
             }

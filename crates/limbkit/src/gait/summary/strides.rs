@@ -159,6 +159,7 @@ fn stride_summary(inp: &Inputs<'_>, t0: f64, t1: f64) -> Result<StrideSummary, S
         None => (None, None),
     };
     Ok(StrideSummary {
+        trial: 0,
         t_start_s: t0,
         t_end_s: t1,
         duration_s: dur,

@@ -75,9 +75,11 @@ impl GaitSummary {
         Stack::new("gait_summary", panels)
     }
 
-    /// One row per included stride.
+    /// One row per included stride (with the trial's recording first, when there are several).
     pub fn strides_table(&self) -> Table {
-        let mut t = Table::new([
+        let several = self.trials.len() > 1;
+        let mut header: Vec<&str> = if several { vec!["trial"] } else { Vec::new() };
+        header.extend([
             "t_start_s",
             "duration_s",
             "toe_off_s",
@@ -88,9 +90,15 @@ impl GaitSummary {
             "peak_swing_knee_flexion_deg",
             "peak_swing_time_pct",
         ]);
+        let mut t = Table::new(header);
         let o = |v: Option<f64>, d: usize| v.map_or_else(String::new, |x| format!("{x:.d$}"));
         for s in &self.strides {
-            t.push([
+            let mut row: Vec<String> = if several {
+                vec![self.trials.get(s.trial).cloned().unwrap_or_default()]
+            } else {
+                Vec::new()
+            };
+            row.extend([
                 format!("{:.4}", s.t_start_s),
                 format!("{:.4}", s.duration_s),
                 o(s.toe_off_s, 4),
@@ -101,6 +109,7 @@ impl GaitSummary {
                 format!("{:.3}", s.peak_swing_knee_flexion_deg),
                 format!("{:.2}", s.peak_swing_time_pct),
             ]);
+            t.push(row);
         }
         t
     }

@@ -37,7 +37,7 @@ pub struct GaitSection {
 }
 
 /// The keys of `[gait]`: `builtin`, `file` and the fields of [`GaitOptions`].
-const SECTION_KEYS: [&str; 12] = [
+const SECTION_KEYS: [&str; 13] = [
     "builtin",
     "file",
     "input_format",
@@ -50,6 +50,7 @@ const SECTION_KEYS: [&str; 12] = [
     "max_gap",
     "points",
     "cycle_time",
+    "subject_mass",
 ];
 
 impl<'de> Deserialize<'de> for GaitSection {
