@@ -47,6 +47,95 @@ fn runs_with_no_arguments_and_reports_both_designs() {
     assert!(out.contains("K1 = 1.905"), "{out}");
     assert!(out.contains("does not close"), "{out}");
     assert!(out.contains("82.249") && out.contains("84.626"), "{out}");
+    // The default gait: one adult's knee angle and moment (Horst et al. 2019, S01).
+    assert!(out.contains("Horst et al. 2019 subject S01"), "{out}");
+}
+
+#[test]
+fn the_default_gait_source_is_horst2019_and_schwartz_is_childrens() {
+    let dir = tmp("source");
+    let study = light_study(&dir, "knee.toml", |s| s);
+    let o = limbkit(&["knee", "study", study.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let g = &v["gait"];
+    for k in ["input", "target_source", "moment_source"] {
+        assert!(
+            g[k].as_str().unwrap().contains("Horst et al. 2019"),
+            "{k}: {}",
+            g[k]
+        );
+    }
+    assert_eq!(g["cycle_time_assumed"], false);
+    let kids = light_study(&dir, "kids.toml", |s| {
+        s.replace(
+            "builtin = \"horst2019-s01\"",
+            "builtin = \"schwartz2008-free\"\ncycle_time = \"1.2 s\"",
+        )
+    });
+    let o = limbkit(&["knee", "study", kids.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("children"), "{}", text(&o.stdout));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_opensim_trial_with_moment_and_force_files() {
+    let dir = tmp("opensim");
+    let trials = format!("{REPO}/data/gait/horst2019_s01/trials");
+    for (from, to) in [
+        ("S01_0002_IK.mot", "t_IK.mot"),
+        ("S01_0002_ID.sto", "t_ID.sto"),
+        ("S01_0003_ID.sto", "other_ID.sto"),
+        ("S01_0002_Gait_forces.sto", "t_forces.sto"),
+    ] {
+        std::fs::copy(format!("{trials}/{from}"), dir.join(to)).unwrap();
+    }
+    let keys = "file = \"t_IK.mot\"\nmoment_file = \"t_ID.sto\"\nforce_file = \"t_forces.sto\"\n\
+                columns = [\"knee=knee_angle_r\", \"knee_moment=knee_angle_r_moment\"]\n\
+                subject_mass = \"68.9 kg\"\nheel_strike = \"force:ground_force_1_v_2>20N+knee\"";
+    let study = light_study(&dir, "trial.toml", |s| {
+        s.replace("builtin = \"horst2019-s01\"", keys)
+    });
+    let o = limbkit(&["knee", "study", study.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["gait"]["input"], "t_IK.mot");
+    assert!(
+        v["gait"]["moment_source"]
+            .as_str()
+            .unwrap()
+            .contains("t_IK.mot")
+    );
+    // Another trial's moments: another time base, exit 2 naming the key.
+    let other = light_study(&dir, "other.toml", |s| {
+        s.replace(
+            "builtin = \"horst2019-s01\"",
+            &keys.replace("t_ID.sto", "other_ID.sto"),
+        )
+    });
+    let o = limbkit(&["knee", "study", other.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("gait.moment_file"),
+        "{}",
+        text(&o.stderr)
+    );
+    // A moment file that is not there: exit 2 naming the key.
+    let gone = light_study(&dir, "gone.toml", |s| {
+        s.replace(
+            "builtin = \"horst2019-s01\"",
+            &keys.replace("t_ID.sto", "gone_ID.sto"),
+        )
+    });
+    let o = limbkit(&["knee", "study", gone.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("gait.moment_file"),
+        "{}",
+        text(&o.stderr)
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -108,7 +197,7 @@ fn a_users_recording_replaces_the_built_in_target() {
     .unwrap();
     let study = light_study(&dir, "mine.toml", |s| {
         s.replace(
-            "builtin = \"schwartz2008-free\"\ncycle_time = \"1.2 s\"",
+            "builtin = \"horst2019-s01\"",
             "file = \"walk.txt\"\nmarkers = \"leg2d,unit=m\"\nheel_strike = \"force:FP2.ForY>20N\"\nlowpass = \"6 Hz\"",
         )
     });
@@ -136,10 +225,7 @@ fn a_users_recording_replaces_the_built_in_target() {
 fn bad_input_exits_2() {
     let dir = tmp("bad");
     let missing = light_study(&dir, "missing.toml", |s| {
-        s.replace(
-            "builtin = \"schwartz2008-free\"\ncycle_time = \"1.2 s\"",
-            "file = \"nowhere.csv\"",
-        )
+        s.replace("builtin = \"horst2019-s01\"", "file = \"nowhere.csv\"")
     });
     let o = limbkit(&["knee", "study", missing.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));

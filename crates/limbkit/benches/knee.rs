@@ -24,11 +24,14 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("knee");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
     g.bench_function("knee_study_default_run", |b| {
-        b.iter(|| knee::run(black_box(&study), None, &NoProgress).expect("runs"))
+        b.iter(|| {
+            knee::run(black_box(&study), knee::GaitBytes::default(), &NoProgress).expect("runs")
+        })
     });
     g.bench_function("knee_study_default_run_and_outputs", |b| {
         b.iter(|| {
-            let out = knee::run(black_box(&study), None, &NoProgress).expect("runs");
+            let out = knee::run(black_box(&study), knee::GaitBytes::default(), &NoProgress)
+                .expect("runs");
             out.outputs(&src, false).expect("outputs")
         })
     });

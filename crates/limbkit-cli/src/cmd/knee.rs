@@ -24,7 +24,7 @@ pub(crate) enum KneeCommand {
     /// validation, torque chain, demand against capability over the gait cycle, the paper's
     /// Tables 4–5 evaluated beside it, report and CAD files.
     #[command(
-        after_help = "Without a study file the built-in seed 000 case runs (Schwartz 2008 free-speed knee curve, 120 kg, the corrected cycloid e = 1.4 mm).\nA gait file of your own replaces the target: set [gait] file = \"walk.csv\" (relative to the study file) with the options of `limbkit gait summarize` (markers, heel_strike, side, lowpass, columns, ...).\nWith --out, the disc's CAD files are written only for a valid disc unless --force (which also replaces a non-empty DIR).\nExample: limbkit knee study --print-default > my_knee.toml; limbkit knee study my_knee.toml --out knee/"
+        after_help = "Without a study file the built-in seed 000 case runs (the knee angle and moment of one adult, Horst et al. 2019 subject S01, per kg × 120 kg; the corrected cycloid e = 1.4 mm). [gait] builtin = \"schwartz2008-free\" (children's data) or \"treadmill\" choose another built-in.\nA gait file of your own replaces the target: set [gait] file = \"walk.csv\" (relative to the study file) with the options of `limbkit gait summarize` (markers, heel_strike, side, lowpass, columns, subject_mass, ...); for an OpenSim trial also moment_file = \"x_ID.sto\" and force_file = \"x_forces.sto\".\nWith --out, the disc's CAD files are written only for a valid disc unless --force (which also replaces a non-empty DIR).\nExample: limbkit knee study --print-default > my_knee.toml; limbkit knee study my_knee.toml --out knee/"
     )]
     Study(StudyArgs),
 }
@@ -47,9 +47,15 @@ pub(crate) fn run(args: &KneeArgs, quiet: bool) -> Result<(), CliError> {
     }
 }
 
-/// Reads `[gait] file`, relative to the study file's directory.
-fn gait_bytes(study_path: Option<&Path>, file: &str) -> Result<Vec<u8>, CliError> {
-    read_input(&relative_to_study(study_path, file), "gait.file")
+/// Reads the file of `[gait]` key `key` (`file`, `moment_file`, `force_file`), if given,
+/// relative to the study file's directory.
+fn gait_bytes(
+    study_path: Option<&Path>,
+    key: &str,
+    file: Option<&str>,
+) -> Result<Option<Vec<u8>>, CliError> {
+    file.map(|f| read_input(&relative_to_study(study_path, f), &format!("gait.{key}")))
+        .transpose()
 }
 
 fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
@@ -59,14 +65,18 @@ fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
     }
     let src = study_source(args.study.as_deref(), "knee", knee::DEFAULT_STUDY)?;
     let study = knee::load(&src)?;
-    let bytes = study
-        .gait
-        .file
-        .as_deref()
-        .map(|f| gait_bytes(args.study.as_deref(), f))
-        .transpose()?;
+    let path = args.study.as_deref();
+    let g = &study.gait;
+    let file = gait_bytes(path, "file", g.file.as_deref())?;
+    let moment_file = gait_bytes(path, "moment_file", g.moment_file.as_deref())?;
+    let force_file = gait_bytes(path, "force_file", g.force_file.as_deref())?;
     args.output.precheck()?;
-    let out = knee::run(&study, bytes.as_deref(), &Bar::new(quiet))?;
+    let bytes = knee::GaitBytes {
+        file: file.as_deref(),
+        moment_file: moment_file.as_deref(),
+        force_file: force_file.as_deref(),
+    };
+    let out = knee::run(&study, bytes, &Bar::new(quiet))?;
     if args.output.out.is_some() {
         let files = out.outputs(&src, args.output.force)?;
         args.output.write(&files)?;

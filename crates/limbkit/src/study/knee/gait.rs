@@ -1,11 +1,14 @@
 //! The knee study's gait input: the target knee curve (built-in or a user's file, summarised by
-//! [`crate::gait::summarize`] from bytes the caller supplies) and the knee moment demand over the
-//! cycle, scaled by body mass.
+//! [`crate::gait::summarize_files`] from bytes the caller supplies) and the knee moment demand
+//! over the cycle, scaled by body mass.
 //!
-//! `[gait]` holds `builtin` or `file` and, for a file, the options of `limbkit gait summarize`
-//! under their field names ([`GaitOptions`]); the gait module's errors name the field, which
-//! this study spells as its key (`gait.heel_strike`, [`study_key`]). No equation of the seed
-//! papers is implemented here.
+//! `[gait]` holds `builtin` or `file` (with, for an OpenSim pair, `moment_file` and
+//! `force_file`) and, for a file, the options of `limbkit gait summarize` under their field
+//! names ([`GaitOptions`]); the gait module's errors name the field, which this study spells as
+//! its key (`gait.heel_strike`, `gait.moment_file`, [`study_key`]). The default built-in is
+//! `horst2019-s01` (one adult, knee angle and moment measured together); `schwartz2008-free`
+//! is children's data, and says so in its label. No equation of the seed papers is implemented
+//! here.
 
 use std::fmt;
 
@@ -16,7 +19,7 @@ use crate::error::InvalidInput;
 use crate::gait::builtin;
 use crate::gait::options::TableKey;
 use crate::gait::summary::{DesignTargets, GaitSummary};
-use crate::gait::{self, GaitError, GaitOptions};
+use crate::gait::{self, GaitError, GaitFiles, GaitOptions, NamedBytes};
 use crate::study::error::Error;
 use crate::units::{Mass, Time};
 
@@ -24,22 +27,33 @@ use crate::units::{Mass, Time};
 /// `limbkit gait summarize`.
 #[derive(Debug, Clone, Default)]
 pub struct GaitSection {
-    /// `"schwartz2008-free"` (Schwartz et al. 2008 normative curves, free speed) or
-    /// `"treadmill"` (the CSU-HMC treadmill recording, with measured knee moments).
+    /// `"horst2019-s01"` (Horst et al. 2019 subject S01: one adult, 18 overground strides,
+    /// OpenSim knee angle and moment), `"schwartz2008-free"` (Schwartz et al. 2008 normative
+    /// curves of children, free speed) or `"treadmill"` (the CSU-HMC treadmill recording, with
+    /// measured knee moments).
     pub builtin: Option<String>,
     /// A gait file (CSV/TSV/text, C3D, OpenSim .mot/.sto or a normative table). A relative path
     /// is relative to the study file; the caller reads it and passes its bytes.
     pub file: Option<String>,
+    /// The joint moments of `file` on its time base (an OpenSim `_ID.sto`; N·m moments need
+    /// `subject_mass`), relative to the study file; the caller passes its bytes.
+    pub moment_file: Option<String>,
+    /// The force plates of `file`'s trial (an OpenSim `_forces.sto`), where `heel_strike`'s
+    /// force column is looked up; relative to the study file; the caller passes its bytes.
+    pub force_file: Option<String>,
     /// The options of the summary (the other keys of `[gait]`: `markers`, `heel_strike`,
     /// `side`, `lowpass`, `columns`, …; see [`GaitOptions`]). Only `cycle_time` applies to a
     /// built-in target.
     pub options: GaitOptions,
 }
 
-/// The keys of `[gait]`: `builtin`, `file` and the fields of [`GaitOptions`].
-const SECTION_KEYS: [&str; 13] = [
+/// The keys of `[gait]`: `builtin`, `file`, `moment_file`, `force_file` and the fields of
+/// [`GaitOptions`].
+const SECTION_KEYS: [&str; 15] = [
     "builtin",
     "file",
+    "moment_file",
+    "force_file",
     "input_format",
     "time_column",
     "columns",
@@ -67,6 +81,8 @@ impl<'de> Deserialize<'de> for GaitSection {
                     match key {
                         "builtin" => s.builtin = Some(map.next_value()?),
                         "file" => s.file = Some(map.next_value()?),
+                        "moment_file" => s.moment_file = Some(map.next_value()?),
+                        "force_file" => s.force_file = Some(map.next_value()?),
                         option => s.options.read_entry(option, &mut map)?,
                     }
                 }
@@ -75,6 +91,17 @@ impl<'de> Deserialize<'de> for GaitSection {
         }
         deserializer.deserialize_map(V)
     }
+}
+
+/// The contents of the files `[gait]` names (the caller reads them; the library does no I/O).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct GaitBytes<'a> {
+    /// The bytes of `gait.file`.
+    pub file: Option<&'a [u8]>,
+    /// The bytes of `gait.moment_file`.
+    pub moment_file: Option<&'a [u8]>,
+    /// The bytes of `gait.force_file`.
+    pub force_file: Option<&'a [u8]>,
 }
 
 /// How the knee study file names a gait option: `heel_strike` → `gait.heel_strike`.
@@ -157,7 +184,7 @@ pub struct GaitInput {
     pub own_moments: Option<MomentCurve>,
     /// The gait summary, for a recording.
     pub summary: Option<GaitSummary>,
-    /// What was read (`built-in Schwartz 2008 free speed`, a file name).
+    /// What was read (`built-in Horst et al. 2019 …`, a file name).
     pub label: String,
 }
 
@@ -187,26 +214,66 @@ pub fn treadmill_moments() -> Result<MomentCurve, Error> {
     .ok_or_else(|| Error::Internal("built-in treadmill data lacks knee moments".into()))
 }
 
+/// The bytes of the file `path` of key `gait.{key}`, or an error if the caller did not supply
+/// them.
+fn supplied<'a>(key: &str, path: &str, bytes: Option<&'a [u8]>) -> Result<&'a [u8], Error> {
+    bytes.ok_or_else(|| {
+        Error::Invalid(InvalidInput::new(
+            format!("gait.{key}"),
+            path,
+            "the file's contents were not supplied (the caller reads the file)",
+        ))
+    })
+}
+
+/// A companion file of `gait.file` (key `gait.{key}`) with its bytes, if the study names one.
+fn companion<'a>(
+    key: &str,
+    path: &'a Option<String>,
+    bytes: Option<&'a [u8]>,
+) -> Result<Option<NamedBytes<'a>>, Error> {
+    path.as_deref()
+        .map(|p| {
+            Ok(NamedBytes {
+                name: p,
+                bytes: supplied(key, p, bytes)?,
+            })
+        })
+        .transpose()
+}
+
 impl GaitSection {
-    /// Loads the gait input. `file_bytes` are the contents of [`GaitSection::file`] (the caller
-    /// reads the file; the library does no I/O).
+    /// Loads the gait input. `bytes` are the contents of [`GaitSection::file`],
+    /// [`GaitSection::moment_file`] and [`GaitSection::force_file`] (the caller reads the
+    /// files; the library does no I/O).
     ///
     /// # Errors
     /// [`Error::Invalid`] for neither or both of `builtin` and `file`, an unknown built-in,
-    /// file options with a built-in, or a file without its bytes; [`Error::Gait`] for anything
-    /// the gait pipeline refuses, its options named as keys of this file (`gait.heel_strike`).
-    pub fn load(&self, file_bytes: Option<&[u8]>) -> Result<GaitInput, Error> {
+    /// file options or companion files with a built-in, or a file without its bytes;
+    /// [`Error::Gait`] for anything the gait pipeline refuses, its options named as keys of this
+    /// file (`gait.heel_strike`, `gait.moment_file`).
+    pub fn load(&self, bytes: GaitBytes<'_>) -> Result<GaitInput, Error> {
         let bad = |field: &str, value: &str, reason: &str| {
             Error::Invalid(InvalidInput::new(format!("gait.{field}"), value, reason))
         };
-        let cycle_time = self.options.cycle_time.map(Time::si);
         match (&self.builtin, &self.file) {
             (Some(_), Some(_)) | (None, None) => Err(bad(
                 "builtin",
                 self.builtin.as_deref().unwrap_or("(none)"),
-                "give exactly one of gait.builtin (\"schwartz2008-free\" or \"treadmill\") and gait.file",
+                "give exactly one of gait.builtin (\"horst2019-s01\", \"schwartz2008-free\" or \"treadmill\") and gait.file",
             )),
             (Some(name), None) => {
+                let companion = [
+                    ("moment_file", &self.moment_file),
+                    ("force_file", &self.force_file),
+                ];
+                if let Some((key, Some(v))) = companion.iter().find(|(_, v)| v.is_some()) {
+                    return Err(bad(
+                        key,
+                        v,
+                        "applies to gait.file only, not to a built-in target",
+                    ));
+                }
                 if let Some(opt) = self.options.given().iter().find(|f| **f != "cycle_time") {
                     return Err(bad(
                         opt,
@@ -214,54 +281,80 @@ impl GaitSection {
                         "applies to gait.file only, not to a built-in target",
                     ));
                 }
-                match name.as_str() {
-                    "schwartz2008-free" => Ok(GaitInput {
-                        targets: builtin::schwartz2008_free_targets(cycle_time)
-                            .map_err(gait_error)?,
-                        own_moments: None,
-                        summary: None,
-                        label: "built-in Schwartz et al. 2008 normative knee curve, free speed"
-                            .into(),
-                    }),
-                    "treadmill" => {
-                        if self.options.cycle_time.is_some() {
-                            return Err(bad(
-                                "cycle_time",
-                                "(given)",
-                                "the treadmill recording has its own stride time",
-                            ));
-                        }
-                        let s = builtin::treadmill_summary().map_err(gait_error)?;
-                        let own = moment_curve(&s, &s.source);
-                        Ok(GaitInput {
-                            targets: s.design_targets.clone(),
-                            own_moments: own,
-                            summary: Some(s),
-                            label: "built-in CSU-HMC treadmill recording".into(),
-                        })
-                    }
-                    other => Err(bad(
-                        "builtin",
-                        other,
-                        "unknown built-in target; use \"schwartz2008-free\" or \"treadmill\"",
-                    )),
-                }
+                self.load_builtin(name)
             }
             (None, Some(path)) => {
-                let bytes = file_bytes.ok_or_else(|| {
-                    bad(
-                        "file",
-                        path,
-                        "the file's contents were not supplied (the caller reads the file)",
-                    )
-                })?;
-                self.load_file(path, bytes)
+                let files = GaitFiles {
+                    file: NamedBytes {
+                        name: path,
+                        bytes: supplied("file", path, bytes.file)?,
+                    },
+                    moment_file: companion("moment_file", &self.moment_file, bytes.moment_file)?,
+                    force_file: companion("force_file", &self.force_file, bytes.force_file)?,
+                };
+                self.load_file(&files)
             }
         }
     }
 
-    fn load_file(&self, path: &str, bytes: &[u8]) -> Result<GaitInput, Error> {
-        let s = gait::summarize(bytes, path, &self.options).map_err(gait_error)?;
+    /// A built-in target by name (only `cycle_time` may be given, and only for Schwartz 2008).
+    fn load_builtin(&self, name: &str) -> Result<GaitInput, Error> {
+        let bad = |field: &str, value: &str, reason: &str| {
+            Error::Invalid(InvalidInput::new(format!("gait.{field}"), value, reason))
+        };
+        let own_time = |what: &str| {
+            if self.options.cycle_time.is_some() {
+                return Err(bad(
+                    "cycle_time",
+                    "(given)",
+                    &format!("the {what} has its own stride time"),
+                ));
+            }
+            Ok(())
+        };
+        let recorded = |s: GaitSummary, label: &str| {
+            let own = moment_curve(&s, &s.source);
+            GaitInput {
+                targets: s.design_targets.clone(),
+                own_moments: own,
+                summary: Some(s),
+                label: label.into(),
+            }
+        };
+        match name {
+            "horst2019-s01" => {
+                own_time("Horst et al. 2019 recording")?;
+                let s = builtin::horst2019_s01_summary().map_err(gait_error)?;
+                let label = format!(
+                    "built-in Horst et al. 2019 subject S01 (one adult, {} kg; {} overground strides, OpenSim knee angle and moment)",
+                    builtin::HORST2019_S01_BODY_MASS_KG,
+                    s.n_strides
+                );
+                Ok(recorded(s, &label))
+            }
+            "schwartz2008-free" => Ok(GaitInput {
+                targets: builtin::schwartz2008_free_targets(self.options.cycle_time.map(Time::si))
+                    .map_err(gait_error)?,
+                own_moments: None,
+                summary: None,
+                label: "built-in Schwartz et al. 2008 normative knee curve, free speed (children's data: 83 typically developing children, not adults)".into(),
+            }),
+            "treadmill" => {
+                own_time("treadmill recording")?;
+                let s = builtin::treadmill_summary().map_err(gait_error)?;
+                Ok(recorded(s, "built-in CSU-HMC treadmill recording"))
+            }
+            other => Err(bad(
+                "builtin",
+                other,
+                "unknown built-in target; use \"horst2019-s01\", \"schwartz2008-free\" or \"treadmill\"",
+            )),
+        }
+    }
+
+    fn load_file(&self, files: &GaitFiles<'_>) -> Result<GaitInput, Error> {
+        let path = files.file.name;
+        let s = gait::summarize_files(files, &self.options).map_err(gait_error)?;
         let own = moment_curve(&s, &format!("{path} (knee moments in the file)"));
         Ok(GaitInput {
             targets: s.design_targets.clone(),
@@ -306,13 +399,20 @@ impl DemandSection {
 mod tests {
     use super::*;
 
+    fn file_bytes(b: &[u8]) -> GaitBytes<'_> {
+        GaitBytes {
+            file: Some(b),
+            ..GaitBytes::default()
+        }
+    }
+
     #[test]
     fn builtin_targets_and_moments() {
         let s = GaitSection {
             builtin: Some("schwartz2008-free".into()),
             ..GaitSection::default()
         };
-        let g = s.load(None).unwrap();
+        let g = s.load(GaitBytes::default()).unwrap();
         assert!(g.own_moments.is_none());
         assert_eq!(
             g.targets.cycle_time_s(),
@@ -348,7 +448,7 @@ mod tests {
             builtin: Some("treadmill".into()),
             ..GaitSection::default()
         };
-        let g = s.load(None).unwrap();
+        let g = s.load(GaitBytes::default()).unwrap();
         let own = g.own_moments.clone().unwrap();
         let d = DemandSection {
             body_mass: Mass::from_si(67.2),
@@ -365,9 +465,112 @@ mod tests {
             },
             ..s
         }
-        .load(None)
+        .load(GaitBytes::default())
         .unwrap_err();
         assert!(e.to_string().contains("own stride time"));
+    }
+
+    #[test]
+    fn horst_is_the_adult_built_in_with_its_own_moments() {
+        let s = GaitSection {
+            builtin: Some("horst2019-s01".into()),
+            ..GaitSection::default()
+        };
+        let g = s.load(GaitBytes::default()).unwrap();
+        assert!(g.label.contains("one adult") && g.label.contains("18 overground strides"));
+        assert_eq!(g.targets.n_strides, 18);
+        // knee_moment = "auto" takes the data set's own moments, not the treadmill's.
+        let own = g.own_moments.clone().unwrap();
+        let d = DemandSection {
+            body_mass: Mass::from_si(120.0),
+            knee_moment: MomentChoice::Auto,
+        };
+        assert_eq!(d.moment_curve(&g).unwrap(), own);
+        assert!(own.source.contains("Horst"), "{}", own.source);
+        // Loading response: an extensor (negative) moment of about 1 N·m/kg.
+        let lr = (0..=20)
+            .map(|p| own.at_phase(f64::from(p) / 100.0))
+            .fold(f64::INFINITY, f64::min);
+        assert!((-1.1..-0.8).contains(&lr), "{lr}");
+        // Its cycle time is measured: a given one is refused, as are companion files.
+        let e = GaitSection {
+            options: GaitOptions {
+                cycle_time: Some(Time::from_si(1.0)),
+                ..GaitOptions::default()
+            },
+            ..s.clone()
+        }
+        .load(GaitBytes::default())
+        .unwrap_err();
+        assert!(e.to_string().contains("own stride time"), "{e}");
+        let e = GaitSection {
+            moment_file: Some("x_ID.sto".into()),
+            ..s
+        }
+        .load(GaitBytes::default())
+        .unwrap_err();
+        assert!(
+            e.is_input_error() && e.to_string().contains("gait.moment_file"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn schwartz_is_named_as_childrens_data() {
+        let g = GaitSection {
+            builtin: Some("schwartz2008-free".into()),
+            ..GaitSection::default()
+        }
+        .load(GaitBytes::default())
+        .unwrap();
+        assert!(g.label.contains("children"), "{}", g.label);
+        assert!(
+            g.targets.source.contains("children"),
+            "{}",
+            g.targets.source
+        );
+    }
+
+    #[test]
+    fn an_opensim_trial_through_the_study_keys() {
+        let w: Wrapper = crate::config::parse_toml(
+            "[gait]\nfile = \"t_IK.mot\"\nmoment_file = \"t_ID.sto\"\nforce_file = \"t_forces.sto\"\n\
+             subject_mass = \"68.9 kg\"\nheel_strike = \"force:ground_force_1_v_2>20N+knee\"\n\
+             columns = [\"knee=knee_angle_r\", \"knee_moment=knee_angle_r_moment\"]\n",
+            "k.toml",
+        )
+        .unwrap();
+        let [t, other, ..] = builtin::HORST2019_S01_TRIALS;
+        let bytes = GaitBytes {
+            file: Some(t.ik.as_bytes()),
+            moment_file: Some(t.id.as_bytes()),
+            force_file: Some(t.forces.as_bytes()),
+        };
+        let g = w.gait.load(bytes).unwrap();
+        assert_eq!((g.label.as_str(), g.targets.n_strides), ("t_IK.mot", 1));
+        assert!(g.own_moments.is_some());
+        // The moment file of another trial: another time base, named as the study key.
+        let e = w
+            .gait
+            .load(GaitBytes {
+                moment_file: Some(other.id.as_bytes()),
+                ..bytes
+            })
+            .unwrap_err();
+        assert!(e.is_input_error());
+        assert!(e.to_string().starts_with("gait.moment_file: "), "{e}");
+        // Its bytes not supplied.
+        let e = w
+            .gait
+            .load(GaitBytes {
+                force_file: None,
+                ..bytes
+            })
+            .unwrap_err();
+        assert!(
+            e.to_string().contains("gait.force_file") && e.to_string().contains("not supplied"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -381,22 +584,26 @@ mod tests {
             },
             ..GaitSection::default()
         };
-        let g = s.load(Some(builtin::SCHWARTZ2008_CSV.as_bytes())).unwrap();
+        let g = s
+            .load(file_bytes(builtin::SCHWARTZ2008_CSV.as_bytes()))
+            .unwrap();
         assert_eq!(g.label, "schwartz.csv");
         assert_eq!(g.targets.cycle_time_s(), Some(1.0));
-        let e = s.load(None).unwrap_err();
+        let e = s.load(GaitBytes::default()).unwrap_err();
         assert!(e.is_input_error() && e.to_string().contains("not supplied"));
     }
 
     #[test]
     fn section_errors() {
-        let e = GaitSection::default().load(None).unwrap_err();
+        let e = GaitSection::default()
+            .load(GaitBytes::default())
+            .unwrap_err();
         assert!(e.to_string().contains("exactly one"));
         let e = GaitSection {
             builtin: Some("moon".into()),
             ..GaitSection::default()
         }
-        .load(None)
+        .load(GaitBytes::default())
         .unwrap_err();
         assert!(e.is_input_error() && e.to_string().contains("moon"));
         let e = GaitSection {
@@ -407,7 +614,7 @@ mod tests {
             },
             ..GaitSection::default()
         }
-        .load(None)
+        .load(GaitBytes::default())
         .unwrap_err();
         assert!(e.to_string().contains("gait.markers"));
         // A malformed option is refused when the study file is read, naming the key and line.
@@ -427,13 +634,12 @@ mod tests {
     #[derive(Debug, Deserialize)]
     #[serde(deny_unknown_fields)]
     struct Wrapper {
-        #[allow(dead_code)]
         gait: GaitSection,
     }
 
     #[test]
     fn section_keys_are_builtin_file_and_the_options() {
-        let mut keys = vec!["builtin", "file"];
+        let mut keys = vec!["builtin", "file", "moment_file", "force_file"];
         keys.extend(GaitOptions::FIELDS);
         assert_eq!(SECTION_KEYS.to_vec(), keys);
         let w: Wrapper = crate::config::parse_toml(
@@ -467,7 +673,7 @@ mod tests {
             ..GaitSection::default()
         };
         let walk = "time,knee\n0,5\n0.01,6\n0.02,7\n";
-        let e = s.load(Some(walk.as_bytes())).unwrap_err();
+        let e = s.load(file_bytes(walk.as_bytes())).unwrap_err();
         let m = e.to_string();
         assert!(e.is_input_error(), "{m}");
         assert!(m.starts_with("gait.heel_strike: "), "{m}");
@@ -480,7 +686,7 @@ mod tests {
             },
             ..s
         }
-        .load(Some(walk.as_bytes()))
+        .load(file_bytes(walk.as_bytes()))
         .unwrap_err();
         assert_eq!(e.to_string(), "gait.max_gap: -1 s is negative");
     }

@@ -5,12 +5,15 @@
 //! [`pipeline`] ([`run()`], the steps), [`outcome`] (what it returns), [`report`] (tables, figures, output
 //! files), [`rows`](mod@rows) (the reproduce rows).
 //!
-//! Data flow: study file → [`load`] → [`run()`] with the bytes of a user's gait file, if the
-//! study names one (the library does no I/O):
+//! Data flow: study file → [`load`] → [`run()`] with the bytes of a user's gait files
+//! ([`GaitBytes`]: `file`, `moment_file`, `force_file`), if the study names them (the library
+//! does no I/O):
 //!
-//! 1. **gait target** ([`gait`]): a built-in knee curve (Schwartz 2008 free speed, or the
-//!    CSU-HMC treadmill recording) or the user's recording through the [`crate::gait`] pipeline,
-//!    and the knee moment demand over the cycle (moment per kg × body mass);
+//! 1. **gait target** ([`gait`]): a built-in knee curve (by default Horst et al. 2019 subject
+//!    S01, one adult's knee angle and moment from OpenSim; or Schwartz 2008 free speed,
+//!    children; or the CSU-HMC treadmill recording) or the user's recording through the
+//!    [`crate::gait`] pipeline, and the knee moment demand over the cycle (moment per kg × body
+//!    mass);
 //! 2. **cycloid** ([`crate::study::cycloid`]): the disc built and validated (the default is
 //!    Table 4's n, D and ε with the corrected e = 1.4 mm, ERRATA.md item 4), its efficiency and
 //!    pin loads at the chain's peak torque;
@@ -39,7 +42,7 @@ pub mod report;
 pub mod rows;
 pub mod spec;
 
-pub use gait::{DemandSection, GaitInput, GaitSection, MomentChoice, MomentCurve};
+pub use gait::{DemandSection, GaitBytes, GaitInput, GaitSection, MomentChoice, MomentCurve};
 pub use outcome::{
     ChainRecord, DesignCheck, DesignVerdict, GaitRecord, KneeOutcome, PaperDesign, RomPoint,
     SynthesisSummary,

@@ -5,7 +5,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use super::gait::{GaitInput, MomentCurve};
+use super::gait::{GaitBytes, GaitInput, MomentCurve};
 use super::outcome::{
     ChainRecord, DesignCheck, DesignVerdict, GaitRecord, KneeOutcome, PaperDesign, RomPoint,
     SynthesisSummary,
@@ -30,7 +30,8 @@ use crate::study::fourbar::spec::{at_key, checked_optimizer};
 use crate::study::fourbar::synthesize::{self, DesignRecord, Setup, SynthesisOutcome, knee_target};
 use crate::units::Torque;
 
-/// Runs the study; `gait_bytes` are the contents of `[gait] file`, if the study names one.
+/// Runs the study; `gait_bytes` are the contents of the files `[gait]` names (`file`,
+/// `moment_file`, `force_file`), if it names any.
 ///
 /// The steps, in order: the settings ([`KneeStudy::check`]); 1. the gait target and demand
 /// (`GaitStep`); 2. the cycloid and the chain (`DriveStep`); 3. the four-bar synthesis
@@ -43,7 +44,7 @@ use crate::units::Torque;
 /// built-in paper data.
 pub fn run(
     study: &KneeStudy,
-    gait_bytes: Option<&[u8]>,
+    gait_bytes: GaitBytes<'_>,
     progress: &dyn Progress,
 ) -> Result<KneeOutcome, Error> {
     study.check()?;
@@ -152,7 +153,7 @@ struct GaitStep {
 }
 
 impl GaitStep {
-    fn new(study: &KneeStudy, gait_bytes: Option<&[u8]>) -> Result<Self, Error> {
+    fn new(study: &KneeStudy, gait_bytes: GaitBytes<'_>) -> Result<Self, Error> {
         let input = study.gait.load(gait_bytes)?;
         let moment = study.demand.moment_curve(&input)?;
         let mass = study.demand.body_mass.si();

@@ -17,8 +17,8 @@ use crate::study::error::Error;
 use crate::study::fourbar::spec::{BoundsSpec, PsoSpec};
 use crate::units::{Angle, AngularSpeed, Ratio, Torque};
 
-/// The embedded default: seed 000's knee with the corrected cycloid, on the Schwartz 2008
-/// free-speed knee curve and a 120 kg user.
+/// The embedded default: seed 000's knee with the corrected cycloid, on the knee angle and
+/// moment of Horst et al. 2019 subject S01 (one adult, per kg) and a 120 kg user.
 pub const DEFAULT_STUDY: &str = include_str!("../../../studies/knee.toml");
 
 fn unit_ratio() -> Ratio {

@@ -22,7 +22,7 @@ fn light() -> String {
 
 fn run_text(text: &str) -> KneeOutcome {
     let s = load(&src(text)).unwrap();
-    run(&s, None, &NoProgress).unwrap()
+    run(&s, GaitBytes::default(), &NoProgress).unwrap()
 }
 
 #[test]
@@ -38,8 +38,10 @@ fn default_study_chain_and_cycloid_by_hand() {
     assert!(out.cycloid.validation.valid);
     assert!((out.cycloid.validation.k1 - 2.0 / 3.0).abs() < 1e-12);
     assert_eq!(out.cycloid.disc.ratio, -12.0);
-    // The crank turns once per 1.2 s: motor at 48 × 2π/1.2 rad/s = 2400 rpm, reversed.
-    assert!((out.chain.motor_speed_rad_s + 48.0 * TAU / 1.2).abs() < 1e-9);
+    // The crank turns once per gait cycle, the default data's mean stride (measured, not
+    // assumed): the motor at 48 × 2π/T rad/s, reversed.
+    assert!(!out.gait.cycle_time_assumed);
+    assert!((out.chain.motor_speed_rad_s + 48.0 * TAU / out.gait.cycle_time_s).abs() < 1e-9);
     // The belt's efficiency is not in the paper: lossless, and said so.
     let belt = &out.chain.drivetrain.stages()[1];
     assert_eq!(belt.efficiency.driving, 1.0);
@@ -124,20 +126,64 @@ fn the_papers_design_fails_as_the_errata_say() {
 }
 
 #[test]
+fn the_default_gait_is_one_adults_and_schwartz_says_children() {
+    let out = run_text(&light());
+    assert!(
+        out.gait.target_source.contains("Horst et al. 2019"),
+        "{}",
+        out.gait.target_source
+    );
+    assert!(
+        out.gait.moment_source.contains("Horst et al. 2019"),
+        "{}",
+        out.gait.moment_source
+    );
+    // The measured moments per kg × 120 kg: about 1 N·m/kg at the loading-response peak.
+    assert!(
+        (0.85..1.1).contains(&out.gait.peak_moment_n_m_per_kg),
+        "{}",
+        out.gait.peak_moment_n_m_per_kg
+    );
+    // Schwartz 2008 chosen explicitly: the report says the curve is children's.
+    let kids = light().replace(
+        "builtin = \"horst2019-s01\"",
+        "builtin = \"schwartz2008-free\"\ncycle_time = \"1.2 s\"",
+    );
+    let out = run_text(&kids);
+    assert!(
+        out.gait.target_source.contains("children"),
+        "{}",
+        out.gait.target_source
+    );
+    assert!(out.gait.moment_source.contains("treadmill"));
+    let files = out.outputs(&src(&kids), false).unwrap();
+    let html = String::from_utf8(files.get("report.html").unwrap().to_vec()).unwrap();
+    assert!(html.contains("typically developing children"));
+}
+
+#[test]
 fn a_users_gait_file_replaces_the_target() {
     let text = light().replace(
-        "builtin = \"schwartz2008-free\"\ncycle_time = \"1.2 s\"",
+        "builtin = \"horst2019-s01\"",
         "file = \"walk.csv\"\ninput_format = \"normative\"\ncycle_time = \"1 s\"",
     );
     let s = load(&src(&text)).unwrap();
     assert_eq!(s.gait.file.as_deref(), Some("walk.csv"));
-    let e = run(&s, None, &NoProgress).unwrap_err();
+    let e = run(&s, GaitBytes::default(), &NoProgress).unwrap_err();
     assert!(
         e.is_input_error() && e.to_string().contains("not supplied"),
         "{e}"
     );
     let bytes = crate::gait::builtin::SCHWARTZ2008_CSV.as_bytes();
-    let out = run(&s, Some(bytes), &NoProgress).unwrap();
+    let out = run(
+        &s,
+        GaitBytes {
+            file: Some(bytes),
+            ..GaitBytes::default()
+        },
+        &NoProgress,
+    )
+    .unwrap();
     assert_eq!(out.gait.input, "walk.csv");
     assert_eq!(out.gait.cycle_time_s, 1.0);
     // A 1 s cycle: the motor turns at 48 × 2π rad/s.
@@ -148,7 +194,8 @@ fn a_users_gait_file_replaces_the_target() {
 
 #[test]
 fn speed_and_thermal_limits_change_the_verdict() {
-    // The schedule needs 2400 rpm at the motor; a 2000 rpm no-load speed cannot walk.
+    // The schedule needs 48 × 60 / 1.07 s ≈ 2700 rpm at the motor; a 2000 rpm no-load speed
+    // cannot walk.
     let slow = light().replace(
         "# no_load_speed = \"3000 rpm\"",
         "no_load_speed = \"2000 rpm\"",
@@ -229,7 +276,7 @@ fn bad_study_values_are_input_errors() {
         let text = light().replace(from, to);
         assert_ne!(text, light(), "pattern {from} not in the study");
         let e = load(&src(&text))
-            .and_then(|s| run(&s, None, &NoProgress).map(|_| ()))
+            .and_then(|s| run(&s, GaitBytes::default(), &NoProgress).map(|_| ()))
             .unwrap_err();
         assert!(e.is_input_error(), "{e}");
         assert!(e.to_string().contains(needle), "{e} lacks {needle}");
@@ -252,9 +299,5 @@ fn bad_study_values_are_input_errors() {
         "knee bearing",
     );
     bad("lobes = 12", "lobes = 12\nteeth = 3", "teeth");
-    bad(
-        "builtin = \"schwartz2008-free\"",
-        "builtin = \"moon\"",
-        "moon",
-    );
+    bad("builtin = \"horst2019-s01\"", "builtin = \"moon\"", "moon");
 }
