@@ -26,16 +26,21 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("knee");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
     g.bench_function("knee_study_default_run", |b| {
-        b.iter(|| knee::run(black_box(&study), None, &NoProgress).expect("runs"))
+        b.iter(|| {
+            knee::run(black_box(&study), knee::GaitBytes::default(), &NoProgress).expect("runs")
+        })
     });
     let mut long = study.clone();
     long.drive.walk = limbkit::units::Time::from_si(3600.0);
     g.bench_function("knee_study_default_run_walk_60min", |b| {
-        b.iter(|| knee::run(black_box(&long), None, &NoProgress).expect("runs"))
+        b.iter(|| {
+            knee::run(black_box(&long), knee::GaitBytes::default(), &NoProgress).expect("runs")
+        })
     });
     g.bench_function("knee_study_default_run_and_outputs", |b| {
         b.iter(|| {
-            let out = knee::run(black_box(&study), None, &NoProgress).expect("runs");
+            let out = knee::run(black_box(&study), knee::GaitBytes::default(), &NoProgress)
+                .expect("runs");
             out.outputs(&src, false).expect("outputs")
         })
     });

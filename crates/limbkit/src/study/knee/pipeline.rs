@@ -6,7 +6,7 @@
 use std::f64::consts::{PI, TAU};
 
 use super::drive::{self, DriveInputs, DriveReport};
-use super::gait::{GaitInput, MomentCurve};
+use super::gait::{GaitBytes, GaitInput, MomentCurve};
 use super::outcome::{
     ChainRecord, DesignCheck, GaitRecord, KneeOutcome, PaperDesign, RomPoint, SynthesisSummary,
 };
@@ -34,7 +34,8 @@ use crate::units::Torque;
 /// The catalog name of seed 000's motor (only its 0.94 N·m peak torque is known).
 const PAPER_MOTOR: &str = "al_kouzbary_2022_outrunner";
 
-/// Runs the study; `gait_bytes` are the contents of `[gait] file`, if the study names one.
+/// Runs the study; `gait_bytes` are the contents of the files `[gait]` names (`file`,
+/// `moment_file`, `force_file`), if it names any.
 ///
 /// The steps, in order: the settings ([`KneeStudy::check`]); 1. the gait target and demand
 /// (`GaitStep`); 2. the cycloid and the chain (`DriveStep`); 3. the four-bar synthesis
@@ -47,7 +48,7 @@ const PAPER_MOTOR: &str = "al_kouzbary_2022_outrunner";
 /// built-in paper data.
 pub fn run(
     study: &KneeStudy,
-    gait_bytes: Option<&[u8]>,
+    gait_bytes: GaitBytes<'_>,
     progress: &dyn Progress,
 ) -> Result<KneeOutcome, Error> {
     study.check()?;
@@ -165,7 +166,7 @@ struct GaitStep {
 }
 
 impl GaitStep {
-    fn new(study: &KneeStudy, gait_bytes: Option<&[u8]>) -> Result<Self, Error> {
+    fn new(study: &KneeStudy, gait_bytes: GaitBytes<'_>) -> Result<Self, Error> {
         let input = study.gait.load(gait_bytes)?;
         let moment = study.demand.moment_curve(&input)?;
         let mass = study.demand.body_mass.si();

@@ -21,8 +21,8 @@ use crate::units::{
     Angle, AngularSpeed, Current, Energy, Inertia, Ratio, Temperature, Time, Torque, Voltage,
 };
 
-/// The embedded default: seed 000's knee with the corrected cycloid, on the Schwartz 2008
-/// free-speed knee curve and a 120 kg user.
+/// The embedded default: seed 000's knee with the corrected cycloid, on the knee angle and
+/// moment of Horst et al. 2019 subject S01 (one adult, per kg) and a 120 kg user.
 pub const DEFAULT_STUDY: &str = include_str!("../../../studies/knee.toml");
 
 fn unit_ratio() -> Ratio {
