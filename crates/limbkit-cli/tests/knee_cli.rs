@@ -317,6 +317,51 @@ fn bad_input_exits_2() {
     ]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
     assert!(text(&o.stderr).contains("nosuch"), "{}", text(&o.stderr));
+    // A motor file of the user's: read relative to the study file; a bad value exits 2 naming
+    // the field and its line.
+    let good = std::fs::read_to_string(format!(
+        "{REPO}/crates/limbkit/data/motors/maxon_ec45flat_70w_24v.toml"
+    ))
+    .unwrap();
+    std::fs::write(dir.join("mine.toml"), &good).unwrap();
+    let own = light_study(&dir, "own.toml", |s| {
+        s.replace(
+            "catalog = \"maxon_ec4pole30_305014\"",
+            "file = \"mine.toml\"",
+        )
+    });
+    let o = limbkit(&["knee", "study", own.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(
+        v["drive"]["motor"]["name"]
+            .as_str()
+            .unwrap()
+            .contains("EC 45 flat")
+    );
+    std::fs::write(
+        dir.join("mine.toml"),
+        good.replace(
+            "terminal_resistance = \"0.573 ohm\"",
+            "terminal_resistance = \"-0.573 ohm\"",
+        ),
+    )
+    .unwrap();
+    let o = limbkit(&["knee", "study", own.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("terminal_resistance"),
+        "{}",
+        text(&o.stderr)
+    );
+    std::fs::remove_file(dir.join("mine.toml")).unwrap();
+    let o = limbkit(&["knee", "study", own.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("motor.file"),
+        "{}",
+        text(&o.stderr)
+    );
     for walk in ["0min", "-3 min", "5 kg", "nan s"] {
         let o = limbkit(&["knee", "study", light.to_str().unwrap(), "--walk", walk]);
         assert_eq!(o.status.code(), Some(2), "{walk}: {}", text(&o.stderr));

@@ -81,6 +81,14 @@ fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
     if let Some(m) = &args.motor {
         study.motor = knee::MotorSection::catalog(m);
     }
+    if let Some(f) = study.motor.file.clone() {
+        let p = relative_to_study(args.study.as_deref(), &f);
+        let bytes = read_input(&p, "motor.file")?;
+        let text = String::from_utf8(bytes).map_err(|_| {
+            CliError::Input(format!("motor.file: {} is not UTF-8 text", p.display()))
+        })?;
+        study.motor.attach_file(&text, &p.display().to_string())?;
+    }
     let path = args.study.as_deref();
     let g = &study.gait;
     let file = gait_bytes(path, "file", g.file.as_deref())?;

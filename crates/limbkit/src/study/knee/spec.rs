@@ -29,8 +29,10 @@ fn unit_ratio() -> Ratio {
     Ratio::from_si(1.0)
 }
 
-/// `[motor]`: a catalog motor (`catalog = "maxon_ec4pole30_305014"`, see `limbkit motor list`)
-/// or, as before the catalog, a peak torque with an optional torque–speed line and continuous
+/// `[motor]`: a catalog motor (`catalog = "maxon_ec4pole30_305014"`, see `limbkit motor list`),
+/// a motor file of your own in the catalog's format (`file = "my_motor.toml"`, relative to the
+/// study file; the caller reads it and attaches it with [`MotorSection::attach_file`]) or, as
+/// before the catalog, a peak torque with an optional torque–speed line and continuous
 /// rating (then the drive knows only these values and its verdict says what it could not
 /// check).
 #[derive(Debug, Clone, Deserialize, Serialize)]
@@ -39,6 +41,12 @@ pub struct MotorSection {
     /// A built-in motor ([`crate::actuator::catalog::by_name`]).
     #[serde(default)]
     pub catalog: Option<String>,
+    /// A motor file (the catalog's TOML format), relative to the study file.
+    #[serde(default)]
+    pub file: Option<String>,
+    /// The motor file as read and validated ([`MotorSection::attach_file`]).
+    #[serde(skip)]
+    pub file_spec: Option<MotorSpec>,
     /// Name for reports (default: the catalog motor's name, else `motor`).
     #[serde(default)]
     pub name: Option<String>,
@@ -67,6 +75,8 @@ impl MotorSection {
     pub fn catalog(name: &str) -> Self {
         Self {
             catalog: Some(name.to_string()),
+            file: None,
+            file_spec: None,
             name: None,
             peak_torque: None,
             efficiency: unit_ratio(),
@@ -76,14 +86,36 @@ impl MotorSection {
         }
     }
 
-    /// The motor's datasheet: the catalog motor, or one holding only this section's values.
+    /// Reads the motor file `text` (named `source_name` in errors) that `file` names.
+    ///
+    /// # Errors
+    /// [`Error::Motor`] for a file that does not parse or validate (naming the key and line).
+    pub fn attach_file(&mut self, text: &str, source_name: &str) -> Result<(), Error> {
+        self.file_spec = Some(MotorSpec::from_toml(text, source_name)?);
+        Ok(())
+    }
+
+    /// The motor's datasheet: the catalog motor, the attached file, or one holding only this section's values.
     ///
     /// # Errors
     /// [`Error::Motor`] for an unknown catalog name; [`Error::Invalid`] for neither `catalog`
     /// nor `peak_torque`.
     pub fn spec(&self) -> Result<MotorSpec, Error> {
+        if self.catalog.is_some() && self.file.is_some() {
+            return Err(InvalidInput::new(
+                "motor.file",
+                "(with motor.catalog)",
+                "give either a catalog motor or a motor file, not both",
+            )
+            .into());
+        }
         if let Some(name) = &self.catalog {
             return Ok(by_name(name)?);
+        }
+        if let Some(f) = &self.file {
+            return self.file_spec.clone().ok_or_else(|| {
+                InvalidInput::new("motor.file", f, "the motor file was not read").into()
+            });
         }
         let Some(peak) = self.peak_torque else {
             return Err(InvalidInput::new(
@@ -119,7 +151,7 @@ impl MotorSection {
     /// or a catalog motor without any torque limit.
     pub fn motor(&self, current_limit: Option<f64>) -> Result<Motor, Error> {
         let spec = self.spec()?;
-        let catalog = self.catalog.is_some();
+        let catalog = self.catalog.is_some() || self.file.is_some();
         let driver_cap = spec
             .torque_constant()
             .zip(current_limit)
