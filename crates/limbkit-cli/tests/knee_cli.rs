@@ -369,3 +369,61 @@ fn bad_input_exits_2() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The drive's crank angles, mapped back through `limbkit fourbar analyze --theta1` with the
+/// designed linkage, give the reported knee angles to 1e-6°.
+#[test]
+fn drive_crank_angles_map_back_through_fourbar_analyze() {
+    let dir = tmp("mapback");
+    let study = light_study(&dir, "knee.toml", |s| s);
+    let o = limbkit(&["knee", "study", study.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let l = &v["design"]["design"]["linkage"];
+    let mm = |k: &str| format!("{}mm", l[k].as_f64().unwrap());
+    let rows: Vec<&serde_json::Value> = v["drive"]["cycle"].as_array().unwrap().iter().collect();
+    assert_eq!(rows.len(), 100);
+    let picked: Vec<&serde_json::Value> = rows.iter().step_by(7).copied().collect();
+    let list = picked
+        .iter()
+        .map(|r| format!("{}rad", r["crank_rad"].as_f64().unwrap()))
+        .collect::<Vec<_>>()
+        .join(",");
+    let theta0 = format!("{}rad", l["theta0_rad"].as_f64().unwrap());
+    let a = limbkit(&[
+        "fourbar",
+        "analyze",
+        "--r1",
+        &mm("r1_mm"),
+        "--r2",
+        &mm("r2_mm"),
+        "--r3",
+        &mm("r3_mm"),
+        "--rb",
+        &mm("rb_mm"),
+        "--theta0",
+        &theta0,
+        "--branch",
+        "plus",
+        "--knee-link",
+        "coupler",
+        "--knee-zero",
+        "0deg",
+        "--knee-flexion",
+        "cw",
+        "--theta1",
+        &list,
+        "--format",
+        "json",
+    ]);
+    assert!(a.status.success(), "{}", text(&a.stderr));
+    let av: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
+    let poses = av["poses"].as_array().unwrap();
+    assert_eq!(poses.len(), picked.len());
+    for (p, r) in poses.iter().zip(&picked) {
+        let q = p["knee_angle"].as_f64().unwrap().to_degrees();
+        let want = r["knee_deg"].as_f64().unwrap();
+        assert!((q - want).abs() < 1e-6, "{q} vs {want}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
