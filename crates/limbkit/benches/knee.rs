@@ -7,6 +7,10 @@
 //! with the drive and `--walk 10min` in under 1 s (release).
 //! Run: `cargo bench -p limbkit --bench knee`.
 //!
+//! Figures (medians, 2-core dev machine, 2026-12-18, issue 13: Horst S01 adult gait, rom
+//! objective, catalog motor, the drive of both designs along the gait): run 369 ms, run with a
+//! 60-minute walk 404 ms, run + all outputs 789 ms, cycle check of 100 samples 6.4 µs.
+//!
 //! Past figures (medians, 2-core shared dev machine, 2026-12-12): run 262 ms, run + all
 //! outputs (plots, drawings, CAD, reports) 528 ms, cycle check of 100 samples 7.5 µs. The CLI
 //! end to end (`time limbkit knee study --out DIR`, release) took 0.42–0.63 s wall.
