@@ -115,6 +115,10 @@ fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
                 out.paper.check.verdict.summary
             );
             print_table(&out.summary_table());
+            if !out.belt_options.is_empty() {
+                println!("belt ratios tried:");
+                print_table(&out.belt_table());
+            }
             println!("designed knee's drive ({}):", out.drive.motor.name);
             print_table(&out.drive.envelope_table());
             print_table(&out.drive.energy_table());

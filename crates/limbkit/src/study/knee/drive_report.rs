@@ -384,6 +384,33 @@ impl DriveReport {
 }
 
 impl KneeOutcome {
+    /// The `[belt] ratios` sweep as a table (empty without one).
+    pub fn belt_table(&self) -> Table {
+        let mut t = Table::new([
+            "belt ratio",
+            "motor turns per crank turn",
+            "can walk",
+            "failed checks",
+            "unrun checks",
+            "battery per stride (J)",
+            "RoM error (deg)",
+            "chosen",
+        ]);
+        for o in &self.belt_options {
+            t.push([
+                fmt_num(o.ratio, 4),
+                fmt_num(o.motor_to_crank_ratio, 4),
+                if o.can_walk { "yes" } else { "no" }.to_string(),
+                o.failed.to_string(),
+                o.not_checked.to_string(),
+                opt(o.battery_j_per_stride, 5),
+                opt(o.rom_error_deg, 4),
+                if o.chosen { "◀" } else { "" }.to_string(),
+            ]);
+        }
+        t
+    }
+
     /// Adds `drive.csv`, `thermal.csv` and the drive figures (SVG + PNG) to `set`; returns the
     /// report section.
     ///

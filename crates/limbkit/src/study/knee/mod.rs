@@ -57,7 +57,8 @@ pub mod spec;
 pub use drive::{DriveReport, NotChecked, WalkVerdict};
 pub use gait::{DemandSection, GaitBytes, GaitInput, GaitSection, MomentChoice, MomentCurve};
 pub use outcome::{
-    ChainRecord, DesignCheck, GaitRecord, KneeOutcome, PaperDesign, RomPoint, SynthesisSummary,
+    BeltOption, ChainRecord, DesignCheck, GaitRecord, KneeOutcome, PaperDesign, RomPoint,
+    SynthesisSummary,
 };
 pub use pipeline::run;
 pub use rows::rows;

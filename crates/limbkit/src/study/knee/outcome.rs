@@ -130,6 +130,8 @@ pub struct KneeOutcome {
     /// The designed knee's drive along the gait (schedule, motor, envelope, heat, energy,
     /// verdict).
     pub drive: DriveReport,
+    /// With `[belt] ratios`: every ratio tried and how its design fared (empty otherwise).
+    pub belt_options: Vec<BeltOption>,
     /// The paper's design.
     pub paper: PaperDesign,
     /// The four-bar synthesis study's full outcome (for its files under `fourbar/`).
@@ -175,4 +177,54 @@ pub struct SynthesisSummary {
     pub required_torque_ratio: f64,
     /// Conventions as text.
     pub conventions: String,
+}
+
+/// One belt ratio of a `[belt] ratios` sweep: the design synthesised and checked with it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BeltOption {
+    /// Belt ratio ω_in/ω_out.
+    pub ratio: f64,
+    /// Motor turns per crank turn with it (signed).
+    pub motor_to_crank_ratio: f64,
+    /// The design can walk (every check ran and passed).
+    pub can_walk: bool,
+    /// Failed checks.
+    pub failed: usize,
+    /// Checks that could not run.
+    pub not_checked: usize,
+    /// Battery energy per stride, regeneration returned (J; `null` without an electrical model).
+    pub battery_j_per_stride: Option<f64>,
+    /// Largest range-of-motion coverage error (deg).
+    pub rom_error_deg: Option<f64>,
+    /// The verdict in words.
+    pub summary: String,
+    /// This ratio's design is the outcome.
+    pub chosen: bool,
+}
+
+impl BeltOption {
+    pub(super) fn of(ratio: f64, o: &KneeOutcome) -> Self {
+        let v = &o.drive.verdict;
+        BeltOption {
+            ratio,
+            motor_to_crank_ratio: o.drive.motor_to_crank_ratio,
+            can_walk: v.can_walk,
+            failed: v.failed.len(),
+            not_checked: v.not_checked.len(),
+            battery_j_per_stride: o.drive.energy.as_ref().map(|e| e.battery_with_regen_j),
+            rom_error_deg: o.drive.schedule.as_ref().map(|s| s.rom_error_deg),
+            summary: v.summary.clone(),
+            chosen: false,
+        }
+    }
+
+    /// The order of preference: can walk first, then fewer failed and unrun checks, then less
+    /// battery energy per stride.
+    pub(super) fn cmp_preference(&self, other: &Self) -> std::cmp::Ordering {
+        let key = |o: &Self| (!o.can_walk, o.failed, o.not_checked);
+        let e = |o: &Self| o.battery_j_per_stride.unwrap_or(f64::INFINITY);
+        key(self)
+            .cmp(&key(other))
+            .then(e(self).total_cmp(&e(other)))
+    }
 }

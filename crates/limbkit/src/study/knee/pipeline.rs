@@ -8,7 +8,8 @@ use std::f64::consts::{PI, TAU};
 use super::drive::{self, DriveInputs, DriveReport};
 use super::gait::{GaitBytes, GaitInput, MomentCurve};
 use super::outcome::{
-    ChainRecord, DesignCheck, GaitRecord, KneeOutcome, PaperDesign, RomPoint, SynthesisSummary,
+    BeltOption, ChainRecord, DesignCheck, GaitRecord, KneeOutcome, PaperDesign, RomPoint,
+    SynthesisSummary,
 };
 use super::rows;
 use super::spec::KneeStudy;
@@ -52,6 +53,47 @@ pub fn run(
     progress: &dyn Progress,
 ) -> Result<KneeOutcome, Error> {
     study.check()?;
+    if study.belt.ratios.is_empty() {
+        return run_one(study, gait_bytes, progress);
+    }
+    let mut ratios = vec![study.belt.ratio];
+    for r in &study.belt.ratios {
+        if !ratios.contains(r) {
+            ratios.push(*r);
+        }
+    }
+    let mut outcomes = Vec::with_capacity(ratios.len());
+    for r in ratios {
+        let mut s = study.clone();
+        s.belt.ratio = r;
+        s.belt.ratios.clear();
+        outcomes.push((r, run_one(&s, gait_bytes, progress)?));
+    }
+    let options: Vec<BeltOption> = outcomes
+        .iter()
+        .map(|(r, o)| BeltOption::of(*r, o))
+        .collect();
+    let best = (0..options.len())
+        .min_by(|&a, &b| options[a].cmp_preference(&options[b]))
+        .unwrap_or(0);
+    let mut out = outcomes.swap_remove(best).1;
+    out.belt_options = options
+        .into_iter()
+        .enumerate()
+        .map(|(k, mut o)| {
+            o.chosen = k == best;
+            o
+        })
+        .collect();
+    Ok(out)
+}
+
+/// The study at one belt ratio (steps 1–6).
+fn run_one(
+    study: &KneeStudy,
+    gait_bytes: GaitBytes<'_>,
+    progress: &dyn Progress,
+) -> Result<KneeOutcome, Error> {
     let n = study.report.samples;
     // 1. Gait target and demand.
     let gait = GaitStep::new(study, gait_bytes)?;
@@ -139,6 +181,7 @@ pub fn run(
         },
         design,
         drive: drive_report,
+        belt_options: Vec::new(),
         paper,
         synthesis_outcome: so,
         target: gait.target,

@@ -434,6 +434,11 @@ pub struct CycloidSection {
 pub struct BeltSection {
     /// Ratio ω_in/ω_out (the paper's 4).
     pub ratio: f64,
+    /// Other available ratios: with any, the study runs once per ratio (`ratio` and these) and
+    /// keeps the design that can walk, else the one with the fewest failed checks, then the
+    /// least battery energy per stride (`belt_options` in the outcome lists them all).
+    #[serde(default)]
+    pub ratios: Vec<f64>,
     /// Efficiency; the paper gives none, so lossless unless set.
     #[serde(default)]
     pub efficiency: Option<Ratio>,
@@ -565,6 +570,24 @@ impl KneeStudy {
                 "must be finite and not zero",
             )
             .into());
+        }
+        if self.belt.ratios.len() > 12 {
+            return Err(InvalidInput::new(
+                "belt.ratios",
+                format!("{} ratios", self.belt.ratios.len()),
+                "give at most 12",
+            )
+            .into());
+        }
+        if let Some(r) = self
+            .belt
+            .ratios
+            .iter()
+            .find(|r| !(r.is_finite() && **r != 0.0))
+        {
+            return Err(
+                InvalidInput::new("belt.ratios", r, "each must be finite and not zero").into(),
+            );
         }
         self.drive.check()?;
         let e = self.driver.regen_efficiency.si();

@@ -437,3 +437,40 @@ fn walk_verdict_cases_by_hand() {
     let v = WalkVerdict::new(&[], vec![]);
     assert!(!v.can_walk);
 }
+
+/// `[belt] ratios`: one synthesis and drive check per ratio; the outcome is the preferred one
+/// (can walk, else fewest failed checks, then least battery energy), and its chain uses it.
+#[test]
+fn belt_ratios_are_tried_and_the_preferred_design_kept() {
+    let text = light().replace("ratio = 4 ", "ratio = 4\nratios = [8, 4, 12] ");
+    assert_ne!(text, light());
+    let out = run_text(&text);
+    let o = &out.belt_options;
+    assert_eq!(
+        o.iter().map(|b| b.ratio).collect::<Vec<_>>(),
+        vec![4.0, 8.0, 12.0]
+    );
+    assert_eq!(o.iter().filter(|b| b.chosen).count(), 1);
+    let chosen = o.iter().find(|b| b.chosen).unwrap();
+    for b in o {
+        assert_ne!(
+            b.cmp_preference(chosen),
+            std::cmp::Ordering::Less,
+            "{b:?} beats {chosen:?}"
+        );
+        assert_eq!(b.motor_to_crank_ratio, -12.0 * b.ratio);
+    }
+    assert_eq!(out.drive.motor_to_crank_ratio, -12.0 * chosen.ratio);
+    assert_eq!(out.chain.fixed_ratio, -12.0 * chosen.ratio);
+    // Without `ratios` there is no sweep.
+    assert!(run_text(&light()).belt_options.is_empty());
+    // Bad lists are input errors naming the key.
+    let bad = light().replace("ratio = 4 ", "ratio = 4\nratios = [0] ");
+    let e = load(&src(&bad))
+        .and_then(|s| run(&s, GaitBytes::default(), &NoProgress).map(|_| ()))
+        .unwrap_err();
+    assert!(
+        e.is_input_error() && e.to_string().contains("belt.ratios"),
+        "{e}"
+    );
+}
