@@ -128,6 +128,30 @@ pub struct KneeTarget {
 }
 
 impl KneeTarget {
+    /// The knee angle (rad) at gait phase `phase` (taken modulo 1), linear between the samples
+    /// and across the wrap from the last sample to the first one a cycle later.
+    pub fn at_phase(&self, phase: f64) -> f64 {
+        let n = self.phase.len();
+        if n == 0 {
+            return f64::NAN;
+        }
+        let p = phase.rem_euclid(1.0);
+        let k = self.phase.partition_point(|&q| q <= p);
+        let (i0, i1, p0, p1) = if k == 0 {
+            (n - 1, 0, self.phase[n - 1] - 1.0, self.phase[0])
+        } else if k == n {
+            (n - 1, 0, self.phase[n - 1], self.phase[0] + 1.0)
+        } else {
+            (k - 1, k, self.phase[k - 1], self.phase[k])
+        };
+        let f = if p1 > p0 {
+            ((p - p0) / (p1 - p0)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        self.knee[i0] + f * (self.knee[i1] - self.knee[i0])
+    }
+
     /// A target from gait-cycle percentages (0–100) and knee angles (rad). A final point at
     /// 100 % (the next heel strike, equal to 0 %) is dropped so each phase counts once.
     ///
@@ -650,6 +674,24 @@ mod tests {
             .map(|p| 0.6 + 0.5 * (2.0 * PI * p / 100.0).sin())
             .collect();
         KneeTarget::from_percent("hand-made sine", &pct, &q, None).unwrap()
+    }
+
+    #[test]
+    fn target_at_phase_interpolates_and_wraps() {
+        // Four samples at 0, 25, 50, 75 %: values by hand.
+        let t = KneeTarget::from_percent(
+            "hand",
+            &[0.0, 25.0, 50.0, 75.0],
+            &[0.0, 1.0, 3.0, 2.0],
+            None,
+        )
+        .unwrap();
+        assert_eq!(t.at_phase(0.25), 1.0);
+        assert!((t.at_phase(0.375) - 2.0).abs() < 1e-12);
+        // Between 75 % and the next 0 %: 2 → 0.
+        assert!((t.at_phase(0.875) - 1.0).abs() < 1e-12);
+        assert!((t.at_phase(1.875) - 1.0).abs() < 1e-12);
+        assert!((t.at_phase(-0.125) - 1.0).abs() < 1e-12);
     }
 
     #[test]

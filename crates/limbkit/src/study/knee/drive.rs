@@ -14,6 +14,7 @@
 use serde::Serialize;
 
 use super::gait::MomentCurve;
+use super::report::RPM;
 use super::spec::{DriveSection, DriverSection};
 use crate::actuator::catalog::{DATASHEET_AMBIENT_K, Field, MotorSpec};
 use crate::actuator::thermal::{ThermalModel, ThermalPoint, Walk};
@@ -27,9 +28,6 @@ use crate::mechanism::fourbar::schedule::{CrankSchedule, ScheduleOptions, schedu
 use crate::study::error::Error;
 use crate::study::fourbar::synthesize::DesignRecord;
 use crate::units::CELSIUS_ZERO_K;
-
-/// rad/s → rpm.
-const RPM_PER_RAD_S: f64 = 60.0 / std::f64::consts::TAU;
 
 /// The motor as used.
 #[derive(Debug, Clone, Serialize)]
@@ -270,22 +268,6 @@ pub(super) struct DriveInputs<'a> {
     pub phases: &'a [GaitPhase],
 }
 
-/// The target's knee angle at `phase` (periodic linear interpolation, rad).
-fn target_at(t: &KneeTarget, phase: f64) -> f64 {
-    let n = t.phase.len();
-    let p = phase.rem_euclid(1.0);
-    let k = t.phase.partition_point(|&x| x <= p);
-    let (i0, i1, p0, p1) = if k == 0 {
-        (n - 1, 0, t.phase[n - 1] - 1.0, t.phase[0])
-    } else if k == n {
-        (n - 1, 0, t.phase[n - 1], t.phase[0] + 1.0)
-    } else {
-        (k - 1, k, t.phase[k - 1], t.phase[k])
-    };
-    let f = if p1 > p0 { (p - p0) / (p1 - p0) } else { 0.0 };
-    t.knee[i0] + f * (t.knee[i1] - t.knee[i0])
-}
-
 /// The envelope limits of `motor` with `driver`.
 fn limits(motor: &MotorSpec, driver: &DriverSection) -> Limits {
     let motor_peak_current = motor.get(Field::PeakCurrent);
@@ -327,7 +309,7 @@ pub(super) fn evaluate(x: &DriveInputs<'_>) -> Result<DriveReport, Error> {
     let period = x.cycle_time;
     let time: Vec<f64> = (0..n).map(|k| period * k as f64 / n as f64).collect();
     let q: Vec<f64> = (0..n)
-        .map(|k| target_at(x.target, k as f64 / n as f64))
+        .map(|k| x.target.at_phase(k as f64 / n as f64))
         .collect();
     let drive_motor = DriveMotor::from_spec(x.motor, x.drive.reducer_inertia(), x.drive.friction());
     let lim = limits(x.motor, x.driver);
@@ -427,7 +409,7 @@ fn cycle_rows(s: &CrankSchedule, c: &DriveCycle) -> Vec<CycleRow> {
                 knee_deg: s.knee_rad[k].to_degrees(),
                 crank_rad: s.theta1_rad[k],
                 knee_moment_nm: c.knee_moment_n_m[j],
-                motor_rpm: c.motor_speed_rad_s[j] * RPM_PER_RAD_S,
+                motor_rpm: c.motor_speed_rad_s[j] * RPM,
                 motor_torque_nm: c.motor_torque_n_m[j],
                 current_a: e.map(|e| e.current_a[j]),
                 voltage_v: e.map(|e| e.voltage_v[j]),

@@ -5,20 +5,10 @@
 
 use super::drive::DriveReport;
 use super::outcome::KneeOutcome;
+use super::report::{RPM, internal, opt};
 use crate::mechanism::drivetrain::CheckStatus;
 use crate::report::{Axis, Figure, OutputSet, Section, Series, Stack, Style, Table, fmt_num};
 use crate::study::error::Error;
-
-/// rad/s → rpm.
-const RPM_PER_RAD_S: f64 = 60.0 / std::f64::consts::TAU;
-
-fn internal(e: &dyn std::fmt::Display) -> Error {
-    Error::Internal(format!("drawing the drive figures: {e}"))
-}
-
-fn opt(v: Option<f64>, sig: usize) -> String {
-    v.map_or("—".into(), |x| fmt_num(x, sig))
-}
 
 impl DriveReport {
     /// The gait samples as a table (the `cycle` of the JSON).
@@ -206,7 +196,7 @@ impl DriveReport {
         let (mut mx, mut my, mut gx, mut gy) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for j in 0..g.len() {
             let (w, t) = (g.motor_speed_rad_s[j], g.motor_torque_n_m[j]);
-            let (x, y) = (w.abs() * RPM_PER_RAD_S, t.abs());
+            let (x, y) = (w.abs() * RPM, t.abs());
             if w * t >= 0.0 {
                 mx.push(x);
                 my.push(y);
@@ -262,7 +252,7 @@ impl DriveReport {
                         fmt_num(*v, 3),
                         fmt_num(self.resistance_temperature_c, 3)
                     ),
-                    xs.iter().map(|w| w * RPM_PER_RAD_S).collect(),
+                    xs.iter().map(|w| w * RPM).collect(),
                     ys,
                 ),
                 (213, 94, 0),
@@ -276,8 +266,8 @@ impl DriveReport {
                 * 1.1;
             f = f.with_series_in(
                 Series::line(
-                    format!("maximum speed {} rpm", fmt_num(w * RPM_PER_RAD_S, 4)),
-                    vec![w * RPM_PER_RAD_S; 2],
+                    format!("maximum speed {} rpm", fmt_num(w * RPM, 4)),
+                    vec![w * RPM; 2],
                     vec![0.0, top],
                 ),
                 (204, 121, 167),

@@ -14,9 +14,10 @@ use crate::report::{
 use crate::study::StudySource;
 use crate::study::error::Error;
 
-const RPM: f64 = 60.0 / std::f64::consts::TAU;
+/// rad/s → rpm.
+pub(super) const RPM: f64 = 60.0 / std::f64::consts::TAU;
 
-fn internal(e: &dyn std::fmt::Display) -> Error {
+pub(super) fn internal(e: &dyn std::fmt::Display) -> Error {
     Error::Internal(e.to_string())
 }
 
@@ -34,7 +35,7 @@ struct Drawn {
     table5_svg: String,
 }
 
-fn opt(v: Option<f64>, sig: usize) -> String {
+pub(super) fn opt(v: Option<f64>, sig: usize) -> String {
     v.map_or_else(|| "—".to_string(), |x| fmt_num(x, sig))
 }
 
@@ -350,7 +351,10 @@ impl KneeOutcome {
                 .and_then(|q| q.operating_point.as_ref());
             t.push([
                 format!("{:.4}", pt.phase_pct),
-                format!("{:.6}", self.target_at(pt.phase_pct / 100.0).to_degrees()),
+                format!(
+                    "{:.6}",
+                    self.target.at_phase(pt.phase_pct / 100.0).to_degrees()
+                ),
                 d.knee_deg
                     .get(k)
                     .copied()
@@ -383,33 +387,6 @@ impl KneeOutcome {
             ]);
         }
         t
-    }
-
-    /// The target knee angle at gait phase `p` (rad), linear between its samples.
-    fn target_at(&self, p: f64) -> f64 {
-        let t = &self.target;
-        let n = t.phase.len();
-        if n == 0 {
-            return f64::NAN;
-        }
-        let p = p.rem_euclid(1.0);
-        let k = t.phase.partition_point(|&q| q <= p);
-        let (i0, i1, p0, p1) = if k == 0 || k == n {
-            (
-                n - 1,
-                0,
-                t.phase[n - 1] - if k == 0 { 1.0 } else { 0.0 },
-                t.phase[0] + if k == n { 1.0 } else { 0.0 },
-            )
-        } else {
-            (k - 1, k, t.phase[k - 1], t.phase[k])
-        };
-        let f = if p1 > p0 {
-            ((p - p0).rem_euclid(1.0) / (p1 - p0)).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        t.knee[i0] + f * (t.knee[i1] - t.knee[i0])
     }
 
     /// Knee torque capability against knee angle over a crank turn.
