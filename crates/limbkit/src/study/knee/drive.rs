@@ -14,7 +14,6 @@
 use serde::Serialize;
 
 use super::gait::MomentCurve;
-use super::report::RPM;
 use super::spec::{DriveSection, DriverSection};
 use crate::actuator::catalog::{DATASHEET_AMBIENT_K, Field, MotorSpec};
 use crate::actuator::thermal::{ThermalModel, ThermalPoint, Walk};
@@ -28,6 +27,9 @@ use crate::mechanism::fourbar::schedule::{CrankSchedule, ScheduleOptions, schedu
 use crate::study::error::Error;
 use crate::study::fourbar::synthesize::DesignRecord;
 use crate::units::CELSIUS_ZERO_K;
+
+/// rad/s → rpm.
+pub(super) const RPM: f64 = 60.0 / std::f64::consts::TAU;
 
 /// The motor as used.
 #[derive(Debug, Clone, Serialize)]

@@ -4,8 +4,9 @@
 //! `thermal.csv`). No equation of the papers is implemented here.
 
 use super::drive::DriveReport;
+use super::drive::RPM;
 use super::outcome::KneeOutcome;
-use super::report::{RPM, internal, opt};
+use super::report::{internal, opt};
 use crate::mechanism::drivetrain::CheckStatus;
 use crate::report::{Axis, Figure, OutputSet, Section, Series, Stack, Style, Table, fmt_num};
 use crate::study::error::Error;

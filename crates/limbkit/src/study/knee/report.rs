@@ -14,8 +14,7 @@ use crate::report::{
 use crate::study::StudySource;
 use crate::study::error::Error;
 
-/// rad/s → rpm.
-pub(super) const RPM: f64 = 60.0 / std::f64::consts::TAU;
+use super::drive::RPM;
 
 pub(super) fn internal(e: &dyn std::fmt::Display) -> Error {
     Error::Internal(e.to_string())
