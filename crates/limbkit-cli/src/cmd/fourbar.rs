@@ -238,14 +238,15 @@ fn synthesize(args: &StudyCommandArgs, quiet: bool) -> Result<(), CliError> {
         Format::Json => args.output.print_json(&out)?,
         Format::Table => {
             println!(
-                "four-bar synthesis: {} runs x {} evaluations, {} feasible; objective best {} deg, median {}, worst {}; {} ms per run",
+                "four-bar synthesis: {} runs x {} evaluations, {} feasible; objective best {} {unit}, median {}, worst {}; {} ms per run",
                 out.runs.len(),
                 out.evaluations_per_run,
                 out.feasible_runs,
-                fmt_num(out.best_deg, 4),
-                fmt_num(out.median_deg, 4),
-                fmt_num(out.worst_deg, 4),
+                fmt_num(out.best_objective.unwrap_or(f64::NAN), 4),
+                fmt_num(out.median_objective.unwrap_or(f64::NAN), 4),
+                fmt_num(out.worst_objective.unwrap_or(f64::NAN), 4),
                 fmt_num(out.time_per_run_ms, 3),
+                unit = out.objective_unit,
             );
             println!("target: {}", out.target_source);
             println!("{}", out.conventions);

@@ -360,6 +360,36 @@ impl ThermalModel {
         })
     }
 
+    /// The hottest winding temperature over `walk` (°C): the same value as
+    /// [`ThermalModel::walk`]'s `winding_max_c`, found without following every sample.
+    ///
+    /// From ambient, the walk's stride-start states only rise: each sample's map
+    /// x ↦ e^{Ah}x + g has a non-negative matrix (A is a Metzler matrix: its off-diagonal
+    /// conductances are positive) and g ≥ 0 (losses are not negative), so the maps are monotone
+    /// and x₁ ≥ x₀ = 0 carries over to every stride. The hottest sample of the walk is then in
+    /// its last stride, reached after `strides − 1` applications of the composed stride map.
+    /// A walk that starts away from ambient is followed sample by sample.
+    ///
+    /// # Errors
+    /// As [`ThermalModel::walk`].
+    pub fn walk_peak(&self, walk: &Walk) -> Result<f64, MotorError> {
+        self.validate()?;
+        let strides = check_walk(self, walk)?;
+        let x0 = initial_rise(walk);
+        if x0 != [0.0, 0.0] || walk.extra_loss < 0.0 {
+            return self.walk(walk).map(|o| o.winding_max_c);
+        }
+        let maps = StrideMaps::new(self, walk);
+        let (mm, v) = maps.composed();
+        let mut x = x0;
+        for _ in 1..strides {
+            let p = apply(&mm, x);
+            x = [p[0] + v[0], p[1] + v[1]];
+        }
+        let (top, _) = maps.stride_top(x);
+        Ok(to_c(top + walk.ambient_temperature))
+    }
+
     /// Walks on past the walk's end until the limit is reached, when the periodic state (or a
     /// runaway) says it will be; `None` when the periodic state stays below the limit.
     fn time_beyond_walk(
@@ -729,8 +759,8 @@ impl StrideMaps {
         (x, top, crossing)
     }
 
-    /// Fixed point of the composed stride map `x ↦ Mx + m`, if the map contracts.
-    fn fixed_point(&self) -> Option<[f64; 2]> {
+    /// The composed stride map `x ↦ Mx + m` (rises above ambient, K).
+    fn composed(&self) -> (M2, [f64; 2]) {
         let mut mm: M2 = [[1.0, 0.0], [0.0, 1.0]];
         let mut v = [0.0; 2];
         for s in &self.steps {
@@ -738,6 +768,23 @@ impl StrideMaps {
             let p = apply(&s.phi, v);
             v = [p[0] + s.g[0], p[1] + s.g[1]];
         }
+        (mm, v)
+    }
+
+    /// The winding's highest rise over one stride from `x` (K), and the stride's end.
+    fn stride_top(&self, mut x: [f64; 2]) -> (f64, [f64; 2]) {
+        let mut top = x[0];
+        for s in &self.steps {
+            let p = apply(&s.phi, x);
+            x = [p[0] + s.g[0], p[1] + s.g[1]];
+            top = top.max(x[0]);
+        }
+        (top, x)
+    }
+
+    /// Fixed point of the composed stride map `x ↦ Mx + m`, if the map contracts.
+    fn fixed_point(&self) -> Option<[f64; 2]> {
+        let (mm, v) = self.composed();
         // Spectral radius < 1: the stride map contracts to one periodic state.
         let tr = mm[0][0] + mm[1][1];
         let det = mm[0][0] * mm[1][1] - mm[0][1] * mm[1][0];
@@ -811,6 +858,43 @@ impl Run {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn model() -> ThermalModel {
+        ThermalModel {
+            heat_capacity_winding: 4.0,
+            heat_capacity_housing: 60.0,
+            thermal_resistance_winding_housing: 1.5,
+            thermal_resistance_housing_ambient: 4.0,
+            terminal_resistance: 0.3,
+            max_winding_temperature: 428.15,
+            temperature_coefficient: COPPER_TEMPERATURE_COEFFICIENT,
+            capacities: CapacitySource::Given,
+        }
+    }
+
+    #[test]
+    fn walk_peak_is_the_walks_hottest_sample() {
+        // A stride of currents with a peak early on, walked long enough to heat up, cool, or
+        // run away: the peak from the composed map equals the sample-by-sample walk's.
+        let m = model();
+        for (scale, minutes, extra) in [(1.0, 10.0, 0.0), (3.0, 2.0, 0.5), (12.0, 30.0, 2.0)] {
+            let currents: Vec<f64> = (0..157)
+                .map(|k| scale * (1.0 + 4.0 * (-(k as f64 - 20.0).powi(2) / 50.0).exp()))
+                .collect();
+            let mut w = Walk::new(minutes * 60.0, 1.07, currents);
+            w.extra_loss = extra;
+            let full = m.walk(&w).unwrap().winding_max_c;
+            let fast = m.walk_peak(&w).unwrap();
+            assert!(
+                (full - fast).abs() < 1e-9 * full.abs().max(1.0),
+                "{full} {fast}"
+            );
+        }
+        // Started hot, the walk cools: the peak is the start, and both agree.
+        let mut w = Walk::new(600.0, 1.0, vec![1.0; 50]);
+        w.initial_temperature = Some([400.0, 350.0]);
+        assert_eq!(m.walk(&w).unwrap().winding_max_c, m.walk_peak(&w).unwrap());
+    }
 
     #[test]
     fn matrix_exponential_of_a_diagonal_matrix() {

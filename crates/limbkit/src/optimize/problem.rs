@@ -33,6 +33,15 @@ pub trait Problem: Sync {
     /// Evaluates the point: writes g_k(x) into `g` (length [`Problem::constraints`]) and returns
     /// the objective f(x). Must not allocate in the hot path and must be deterministic.
     fn evaluate(&self, x: Point<'_>, g: &mut [f64]) -> f64;
+
+    /// Points where a swarm's first particles start instead of at random (a warm start from
+    /// known good designs), each of length `space().dim()` in the relaxed coordinates of
+    /// [`crate::optimize::space`] (a continuous variable's own value); coordinates outside the
+    /// relaxed box are clamped into it, points beyond the swarm size are ignored. None by
+    /// default. Must return the same points on every call.
+    fn start_points(&self) -> Vec<Vec<f64>> {
+        Vec::new()
+    }
 }
 
 /// A problem given as a closure `|x, g| -> f`.

@@ -81,6 +81,32 @@ pub enum Objective {
     /// the smallest torque ratio over the crank angles whose knee angle lies in the stance
     /// window's knee range (either arc: the schedule may use both).
     Rom,
+    /// The battery energy per stride of the whole drive (J): motor, reducer, belt and linkage
+    /// along the crank's schedule by inversion. The geometry is judged as for [`Objective::Rom`]
+    /// (its constraints, phase-free), but the objective and the drive's own constraints
+    /// (range of motion covered, torque, current, voltage, speed, winding temperature) come
+    /// from the knee study, which knows the motor, the driver and the knee moment; this
+    /// evaluator's own objective value is then the swing error of [`Objective::Rom`].
+    Energy,
+}
+
+impl Objective {
+    /// The unit the synthesis reports this objective in: `deg` for the angle objectives
+    /// (computed in rad), `J` for [`Objective::Energy`].
+    pub fn unit(self) -> &'static str {
+        match self {
+            Objective::Energy => "J",
+            _ => "deg",
+        }
+    }
+
+    /// The factor from the objective's SI value (rad or J) to [`Objective::unit`].
+    pub fn to_report(self) -> f64 {
+        match self {
+            Objective::Energy => 1.0,
+            _ => 180.0 / PI,
+        }
+    }
 }
 
 /// Sense in which the crank turns as the gait cycle advances.
@@ -397,7 +423,7 @@ impl Evaluator {
             Some(GrashofRequirement::CrankRocker) => spl.max((r1 - r2.min(r3).min(rb)) / r1),
         };
 
-        if self.spec.objective == Objective::Rom {
+        if matches!(self.spec.objective, Objective::Rom | Objective::Energy) {
             return self.evaluate_rom(&fb, g, mu_worst, turns);
         }
         // Objective and the stance torque ratio over the schedule.
@@ -440,7 +466,7 @@ impl Evaluator {
         let n = self.samples.len().max(1) as f64;
         let objective = match self.spec.objective {
             Objective::KneeCurveRms => (sq / n).sqrt(),
-            Objective::RomCover | Objective::Rom => {
+            Objective::RomCover | Objective::Rom | Objective::Energy => {
                 if qmin.is_finite() {
                     (((qmin - self.target_min).powi(2) + (qmax - self.target_max).powi(2)) / 2.0)
                         .sqrt()

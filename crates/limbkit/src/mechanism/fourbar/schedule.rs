@@ -46,8 +46,9 @@ use std::f64::consts::PI;
 use super::{FourBarError, InputRange, KneeLinkage, wrap_angle};
 use crate::trajectory::cubic::periodic_cubic_derivatives;
 
-/// Samples per crank motion used to locate the critical points of K(θ1).
-const CRITICAL_SAMPLES: usize = 2048;
+/// Samples per crank motion used to locate the critical points of K(θ1) (the default of
+/// [`ScheduleOptions::critical_samples`]).
+pub const CRITICAL_SAMPLES: usize = 2048;
 /// Knee-angle tolerance (rad) within which a clipped target counts as being at a junction.
 const JUNCTION_TOL: f64 = 1e-9;
 /// Crank-angle tolerance of the inversion (rad).
@@ -61,12 +62,18 @@ pub struct ScheduleOptions {
     /// How far (rad) a local extremum of the sampled target may lie from a dead centre's knee
     /// angle for the crank to pass that dead centre between two samples (default 1°).
     pub dead_centre_tolerance_rad: f64,
+    /// Crank angles per crank motion on which the critical points of K(θ1) are bracketed
+    /// before bisection on the rate (16 to 65 536, default [`CRITICAL_SAMPLES`]). Two critical
+    /// points closer than one sample spacing can be missed; a synthesis that evaluates many
+    /// designs may take fewer and check its choice with the default.
+    pub critical_samples: usize,
 }
 
 impl Default for ScheduleOptions {
     fn default() -> Self {
         Self {
             dead_centre_tolerance_rad: PI / 180.0,
+            critical_samples: CRITICAL_SAMPLES,
         }
     }
 }
@@ -170,6 +177,14 @@ pub struct CrankSchedule {
 /// for a built linkage), [`FourBarError::Setting`] if the knee link turns fully (no swing: not a
 /// knee) or an arc's swing reaches π.
 pub fn crank_motions(linkage: &KneeLinkage) -> Result<Vec<CrankMotion>, FourBarError> {
+    crank_motions_sampled(linkage, CRITICAL_SAMPLES)
+}
+
+/// [`crank_motions`] with the critical points bracketed on `samples` crank angles per motion.
+fn crank_motions_sampled(
+    linkage: &KneeLinkage,
+    samples: usize,
+) -> Result<Vec<CrankMotion>, FourBarError> {
     let range = linkage.fourbar.input_range();
     let spans: Vec<(f64, f64, bool)> = match &range {
         InputRange::FullRotation => vec![(-PI, 2.0 * PI, true)],
@@ -182,7 +197,7 @@ pub fn crank_motions(linkage: &KneeLinkage) -> Result<Vec<CrankMotion>, FourBarE
     };
     spans
         .into_iter()
-        .map(|(start, width, cyclic)| motion_over(linkage, start, width, cyclic))
+        .map(|(start, width, cyclic)| motion_over(linkage, start, width, cyclic, samples))
         .collect()
 }
 
@@ -210,8 +225,8 @@ fn motion_over(
     start: f64,
     width: f64,
     cyclic: bool,
+    n: usize,
 ) -> Result<CrankMotion, FourBarError> {
-    let n = CRITICAL_SAMPLES;
     let not_knee = |reason: &'static str| FourBarError::Setting {
         field: "knee_link",
         value: format!("{:?}", linkage.knee.link),
@@ -406,7 +421,14 @@ pub fn schedule(
         });
     }
     let mut best: Option<CrankSchedule> = None;
-    for motion in crank_motions(linkage)? {
+    if !(16..=65_536).contains(&options.critical_samples) {
+        return Err(FourBarError::Setting {
+            field: "critical_samples",
+            value: options.critical_samples.to_string(),
+            reason: "give 16 to 65536 crank angles per motion",
+        });
+    }
+    for motion in crank_motions_sampled(linkage, options.critical_samples)? {
         let Some(s) = schedule_on(linkage, &motion, time_s, knee_rad, period_s, tol) else {
             continue;
         };

@@ -418,6 +418,15 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
                 self.v[i * d + j] = (0.5 * (y - self.x[i * d + j])).max(-vm).min(vm);
             }
         }
+        // Warm start: the problem's start points replace the first positions (the random draws
+        // above are made all the same, so the rest of the swarm does not depend on them).
+        for (i, p) in self.problem.start_points().iter().take(self.n).enumerate() {
+            for (j, &v) in p.iter().take(d).enumerate() {
+                if v.is_finite() {
+                    self.x[i * d + j] = v.clamp(self.lo[j], self.hi[j]);
+                }
+            }
+        }
     }
 
     /// Moves every particle once (generation `generation`, 1-based).
@@ -590,6 +599,44 @@ mod tests {
             0,
             |x: Point<'_>, _g: &mut [f64]| x.as_slice().iter().map(|v| (v - 1.0) * (v - 1.0)).sum(),
         )
+    }
+
+    /// Minimise x² on [−10, 10] with a feasible needle |x − 3.7| ≤ 1e-6 that a random swarm
+    /// does not hit, started (or not) from `start`.
+    struct Needle(Space, Vec<Vec<f64>>, f64);
+
+    impl Problem for Needle {
+        fn space(&self) -> &Space {
+            &self.0
+        }
+        fn constraints(&self) -> usize {
+            1
+        }
+        fn evaluate(&self, x: Point<'_>, g: &mut [f64]) -> f64 {
+            let v = x.as_slice()[0];
+            g[0] = (v - self.2).abs() - 1e-6;
+            v * v
+        }
+        fn start_points(&self) -> Vec<Vec<f64>> {
+            self.1.clone()
+        }
+    }
+
+    #[test]
+    fn start_points_seed_the_swarm_and_leave_the_rest_as_drawn() {
+        let space = || Space::continuous_box(&[-10.0], &[10.0]).unwrap();
+        let pso = Pso::builder().generations(0).build().unwrap();
+        let cold = pso.minimize(&Needle(space(), Vec::new(), 3.7), 7);
+        assert!(!cold.feasible);
+        let warm = pso.minimize(&Needle(space(), vec![vec![3.7]], 3.7), 7);
+        assert!(warm.feasible, "{warm:?}");
+        assert_eq!(warm.best_x, vec![3.7]);
+        assert_eq!(warm.best_value, 3.7 * 3.7);
+        // Out-of-box and non-finite coordinates: clamped, or left as drawn.
+        let clamped = pso.minimize(&Needle(space(), vec![vec![25.0]], 10.0), 7);
+        assert!(clamped.feasible && clamped.best_x == vec![10.0]);
+        let nan = pso.minimize(&Needle(space(), vec![vec![f64::NAN]], 3.7), 7);
+        assert_eq!(nan.best_value.to_bits(), cold.best_value.to_bits());
     }
 
     #[test]

@@ -5,7 +5,7 @@
 use super::analyze;
 use super::synthesize::{DesignRecord, SynthesisOutcome};
 use crate::mechanism::fourbar::draw;
-use crate::mechanism::fourbar::fit::{CONSTRAINT_NAMES, Objective};
+use crate::mechanism::fourbar::fit::Objective;
 use crate::report::{
     Axis, Band, Block, Figure, OutputSet, Report, Section, Series, Style, Table, fmt_num,
 };
@@ -13,11 +13,12 @@ use crate::study::StudySource;
 use crate::study::error::Error;
 
 impl SynthesisOutcome {
-    /// Per-run results: seed, objective (deg), feasibility, dimensions.
+    /// Per-run results: seed, objective (in `objective_unit`), feasibility, dimensions.
     pub fn runs_table(&self) -> Table {
+        let objective = format!("objective_{}", self.objective_unit.to_lowercase());
         let mut t = Table::new([
             "seed",
-            "objective_deg",
+            objective.as_str(),
             "feasible",
             "status",
             "r1_mm",
@@ -30,7 +31,7 @@ impl SynthesisOutcome {
         for r in &self.runs {
             t.push([
                 r.seed.to_string(),
-                fmt_num(r.best_deg, 5),
+                fmt_num(r.best_objective.unwrap_or(f64::NAN), 5),
                 r.feasible.to_string(),
                 r.status.clone(),
                 fmt_num(r.linkage.r1_mm, 5),
@@ -62,6 +63,9 @@ impl SynthesisOutcome {
             fmt_num(d.phase0_rad.to_degrees(), 5)
         });
         row(&mut t, "Grashof class", "", &|d| d.grashof_class.clone());
+        row(&mut t, "objective", self.objective_unit, &|d| {
+            fmt_num(d.objective.unwrap_or(f64::NAN), 5)
+        });
         row(&mut t, "RMS knee error", "deg", &|d| {
             fmt_num(d.rms_error_deg, 4)
         });
@@ -78,7 +82,8 @@ impl SynthesisOutcome {
             d.stance_torque_ratio_min
                 .map_or_else(|| "∞".into(), |v| fmt_num(v, 4))
         });
-        for (k, name) in CONSTRAINT_NAMES.iter().enumerate() {
+        for (k, c) in b.constraints.iter().enumerate() {
+            let name = c.name;
             row(&mut t, &format!("g{}: {name}", k + 1), "≤ 0", &|d| {
                 let c = &d.constraints[k];
                 format!(
@@ -179,8 +184,8 @@ impl SynthesisOutcome {
                 self.runs.len(),
                 self.evaluations_per_run
             ),
-            Axis::new("best objective", "deg"),
-            &f64::to_degrees,
+            Axis::new("best objective", self.objective_unit),
+            &|v| v * self.objective.to_report(),
         )
     }
 
@@ -199,7 +204,11 @@ impl SynthesisOutcome {
         set.add(
             "convergence.csv",
             self.repeats
-                .convergence_table("best_objective_rad")
+                .convergence_table(if self.objective == Objective::Energy {
+                    "best_objective_j"
+                } else {
+                    "best_objective_rad"
+                })
                 .to_csv(),
         )?;
         set.add("comparison.csv", self.comparison_table().to_csv())?;
@@ -246,6 +255,7 @@ impl SynthesisOutcome {
                         Objective::KneeCurveRms => "RMS knee-angle error over the gait cycle",
                         Objective::RomCover => "RMS error of the knee's min and max (the paper's RoM reading)",
                         Objective::Rom => "RMS error of the ends of the linkage's exact swing against the knee's range (Eq 20's intent; the crank follows its schedule by inversion)",
+                        Objective::Energy => "battery energy per stride of the drive along the crank's schedule by inversion, with the drive's envelope and winding temperature as constraints",
                     },
                     self.conventions,
                     fmt_num(self.knee_demand_nm, 4),

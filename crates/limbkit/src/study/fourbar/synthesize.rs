@@ -17,6 +17,7 @@
 //! a single value (fixed) or as `[lo, hi]` (free).
 
 use std::f64::consts::PI;
+use std::sync::Arc;
 use std::time::Instant;
 
 use serde::Serialize;
@@ -56,11 +57,38 @@ pub fn knee_target(targets: &DesignTargets) -> Result<KneeTarget, Error> {
     )?)
 }
 
+/// An objective computed beyond the four-bar's geometry, with constraints of its own: the
+/// knee study's drive along the gait for [`Objective::Energy`]. The PSO evaluates it after the
+/// geometry's constraints on every design it tries; designs are compared by Deb's rules on
+/// all constraints together ([`crate::optimize::problem`]).
+pub trait DesignObjective: std::fmt::Debug + Send + Sync {
+    /// Names of the extra constraints, in the order [`DesignObjective::evaluate`] writes them.
+    fn constraint_names(&self) -> &[&'static str];
+
+    /// The objective (SI: J for [`Objective::Energy`]) of design `x` = (r1, r2, r3, rb, θ0, φ0)
+    /// (m, rad), whose geometry evaluated to `geometry`, or `None` where the design cannot be
+    /// evaluated (it then writes violated constraints); writes the extra constraints
+    /// (dimensionless, ≤ 0 when met) into `g` (length = the number of names).
+    fn evaluate(
+        &self,
+        x: &[f64; N_VARIABLES],
+        geometry: &DesignEvaluation,
+        g: &mut [f64],
+    ) -> Option<f64>;
+}
+
 /// The study resolved to SI: the evaluator, the design space and the optimizer.
 #[derive(Debug, Clone)]
 pub struct Setup {
-    /// Objective and constraints.
+    /// Objective and constraints of the geometry.
     pub evaluator: Evaluator,
+    /// The objective and extra constraints beyond the geometry (required by, and only used
+    /// with, [`Objective::Energy`]).
+    pub design_objective: Option<Arc<dyn DesignObjective>>,
+    /// Designs (r1, r2, r3, rb, θ0, φ0; m, rad) where each run's first particles start (a warm
+    /// start; fixed variables are ignored, values outside the bounds clamped); empty: a random
+    /// swarm.
+    pub start: Vec<[f64; N_VARIABLES]>,
     /// Bounds (lo, hi) of the six design variables (m, rad); lo = hi is fixed.
     pub bounds: [(f64, f64); N_VARIABLES],
     /// Knee moment demand (N·m) = demand per kg × body mass.
@@ -106,6 +134,14 @@ pub fn setup(study: &SynthesisStudy) -> Result<Setup, Error> {
     let demand = targets.knee_moment_demand().peak_n_m_per_kg * body_mass;
     let bounds = study.bounds.si();
     let pso = checked_optimizer(&bounds, &study.pso, "")?;
+    if study.objective.kind == Objective::Energy {
+        return Err(InvalidInput::new(
+            "objective.kind",
+            "energy",
+            "the energy objective needs a motor, a driver and the knee moment: use `limbkit knee study` with [fourbar] objective = \"energy\"",
+        )
+        .into());
+    }
     let evaluator = Evaluator::new(SynthesisSpec {
         target,
         objective: study.objective.kind,
@@ -134,6 +170,8 @@ pub fn setup(study: &SynthesisStudy) -> Result<Setup, Error> {
     })?;
     Ok(Setup {
         evaluator,
+        design_objective: None,
+        start: Vec::new(),
         bounds,
         knee_demand_nm: demand,
         crank_torque_nm: crank_torque,
@@ -149,6 +187,9 @@ pub fn setup(study: &SynthesisStudy) -> Result<Setup, Error> {
 #[derive(Debug, Clone)]
 pub struct SynthesisProblem {
     evaluator: Evaluator,
+    design_objective: Option<Arc<dyn DesignObjective>>,
+    /// Start points in the free variables.
+    start: Vec<Vec<f64>>,
     space: Space,
     /// For each of the six variables: `Ok(index into the free variables)` or `Err(value)`.
     map: [Result<usize, f64>; N_VARIABLES],
@@ -158,8 +199,16 @@ impl SynthesisProblem {
     /// The problem for `setup`.
     ///
     /// # Errors
-    /// [`Error::Invalid`] if every variable is fixed or a range is rejected by the optimizer.
+    /// [`Error::Invalid`] if every variable is fixed or a range is rejected by the optimizer, or
+    /// if [`Objective::Energy`] comes without its [`DesignObjective`].
     pub fn new(setup: &Setup) -> Result<Self, Error> {
+        if (setup.evaluator.spec().objective == Objective::Energy)
+            != setup.design_objective.is_some()
+        {
+            return Err(Error::Internal(
+                "the energy objective needs its drive objective, and only it takes one".into(),
+            ));
+        }
         let mut vars = Vec::new();
         let mut map = [Err(0.0); N_VARIABLES];
         for (k, &(lo, hi)) in setup.bounds.iter().enumerate() {
@@ -183,8 +232,21 @@ impl SynthesisProblem {
             .into());
         }
         let space = Space::new(vars).map_err(|e| InvalidInput::new("bounds", "", e.to_string()))?;
+        let start = setup
+            .start
+            .iter()
+            .map(|x| {
+                map.iter()
+                    .zip(x)
+                    .filter(|(m, _)| m.is_ok())
+                    .map(|(_, &v)| v)
+                    .collect()
+            })
+            .collect();
         Ok(Self {
             evaluator: setup.evaluator.clone(),
+            design_objective: setup.design_objective.clone(),
+            start,
             space,
             map,
         })
@@ -219,17 +281,43 @@ impl Problem for SynthesisProblem {
     }
     fn constraints(&self) -> usize {
         N_CONSTRAINTS
+            + self
+                .design_objective
+                .as_ref()
+                .map_or(0, |d| d.constraint_names().len())
     }
     fn constraint_name(&self, k: usize) -> String {
-        CONSTRAINT_NAMES
+        constraint_names(self.design_objective.as_deref())
             .get(k)
             .map_or_else(|| format!("g{}", k + 1), |s| s.to_string())
+    }
+    fn start_points(&self) -> Vec<Vec<f64>> {
+        self.start.clone()
     }
     #[inline]
     fn evaluate(&self, x: Point<'_>, g: &mut [f64]) -> f64 {
         let full = self.full(x.as_slice());
-        self.evaluator.evaluate(&full, g)
+        match &self.design_objective {
+            None => self.evaluator.evaluate(&full, g),
+            Some(d) => {
+                let e = self.evaluator.evaluate_design(&full);
+                let (geometry, extra) = g.split_at_mut(N_CONSTRAINTS);
+                geometry.copy_from_slice(&e.constraints);
+                // A design that cannot be evaluated has violated constraints: Deb's rules
+                // never compare its objective.
+                d.evaluate(&full, &e, extra).unwrap_or(0.0)
+            }
+        }
     }
+}
+
+/// The names of every constraint: the geometry's, then `extra`'s.
+fn constraint_names(extra: Option<&dyn DesignObjective>) -> Vec<&'static str> {
+    let mut names = CONSTRAINT_NAMES.to_vec();
+    if let Some(d) = extra {
+        names.extend_from_slice(d.constraint_names());
+    }
+    names
 }
 
 /// One PSO run's result.
@@ -237,8 +325,9 @@ impl Problem for SynthesisProblem {
 pub struct RunRecord {
     /// The run's seed.
     pub seed: u64,
-    /// Best objective (deg).
-    pub best_deg: f64,
+    /// Best objective, in the outcome's `objective_unit` (deg or J); `null` where the run's
+    /// best design cannot be driven along the gait (objective `energy`).
+    pub best_objective: Option<f64>,
     /// Best design feasible.
     pub feasible: bool,
     /// Total constraint violation at the best design.
@@ -271,8 +360,11 @@ pub struct DesignRecord {
     pub linkage: LinkageRecord,
     /// Crank angle at heel strike (rad).
     pub phase0_rad: f64,
-    /// Objective (deg): RMS knee error, or the RoM-cover error.
-    pub objective_deg: f64,
+    /// Objective, in `objective_unit`: an angle error (deg) or the battery energy per stride
+    /// (J); `null` where the drive cannot follow the gait (objective `energy`).
+    pub objective: Option<f64>,
+    /// Unit of `objective`.
+    pub objective_unit: &'static str,
     /// RMS knee-angle error over the cycle (deg), whatever the objective.
     pub rms_error_deg: f64,
     /// Largest knee-angle error over the cycle (deg).
@@ -294,8 +386,25 @@ pub struct DesignRecord {
     pub knee: Vec<Option<f64>>,
 }
 
-fn design_record(ev: &Evaluator, x: &[f64; N_VARIABLES]) -> DesignRecord {
+/// Design `x` evaluated under the study: the geometry by `ev`, then `extra`'s objective and
+/// constraints when there is one.
+fn design_record(
+    ev: &Evaluator,
+    extra: Option<&dyn DesignObjective>,
+    x: &[f64; N_VARIABLES],
+) -> DesignRecord {
     let e: DesignEvaluation = ev.evaluate_design(x);
+    let mut values = e.constraints.to_vec();
+    let objective = match extra {
+        None => Some(e.objective),
+        Some(d) => {
+            let mut g = vec![0.0; d.constraint_names().len()];
+            let f = d.evaluate(x, &e, &mut g);
+            values.extend(g);
+            f
+        }
+    };
+    let kind = ev.spec().objective;
     let knee = ev.knee_curve(x);
     let t = &ev.spec().target;
     let errs: Vec<f64> = knee
@@ -319,14 +428,15 @@ fn design_record(ev: &Evaluator, x: &[f64; N_VARIABLES]) -> DesignRecord {
     DesignRecord {
         linkage: linkage_record(x),
         phase0_rad: x[5],
-        objective_deg: e.objective.to_degrees(),
+        objective: objective.map(|f| f * kind.to_report()),
+        objective_unit: kind.unit(),
         rms_error_deg: rms.to_degrees(),
         max_error_deg: errs.iter().copied().fold(0.0, f64::max).to_degrees(),
-        feasible: e.feasible(),
-        constraints: CONSTRAINT_NAMES
-            .iter()
-            .zip(e.constraints)
-            .map(|(&name, value)| ConstraintRecord {
+        feasible: values.iter().all(|v| *v <= 0.0),
+        constraints: constraint_names(extra)
+            .into_iter()
+            .zip(values)
+            .map(|(name, value)| ConstraintRecord {
                 name,
                 value,
                 met: value <= 0.0,
@@ -347,6 +457,8 @@ pub struct SynthesisOutcome {
     pub target_source: String,
     /// Objective kind.
     pub objective: Objective,
+    /// Unit of every objective value of the outcome (`deg` or `J`).
+    pub objective_unit: &'static str,
     /// Branch, knee link and crank schedule, as text.
     pub conventions: String,
     /// Knee moment demand (N·m) = demand per kg × body mass.
@@ -366,12 +478,13 @@ pub struct SynthesisOutcome {
     pub total_time_ms: f64,
     /// Runs that ended feasible.
     pub feasible_runs: usize,
-    /// Best, median and worst final objective over the runs (deg).
-    pub best_deg: f64,
-    /// Median final objective (deg).
-    pub median_deg: f64,
-    /// Worst final objective (deg).
-    pub worst_deg: f64,
+    /// Best final objective over the runs (`objective_unit`; `null` when no run's best design
+    /// has an objective value).
+    pub best_objective: Option<f64>,
+    /// Median final objective (`objective_unit`).
+    pub median_objective: Option<f64>,
+    /// Worst final objective (`objective_unit`).
+    pub worst_objective: Option<f64>,
     /// Each run.
     pub runs: Vec<RunRecord>,
     /// The best design of all runs (feasible first).
@@ -414,11 +527,27 @@ fn linkage_record(x: &[f64; N_VARIABLES]) -> LinkageRecord {
     }
 }
 
-/// One run's record, with its best design `x` (canonical: angles wrapped).
-fn run_record(o: &Outcome, x: &[f64; N_VARIABLES]) -> RunRecord {
+impl RunRecord {
+    /// The run's best design (r1, r2, r3, rb, θ0, φ0) (m, rad), from its record.
+    pub fn design(&self) -> [f64; N_VARIABLES] {
+        let l = &self.linkage;
+        [
+            l.r1_mm * 1e-3,
+            l.r2_mm * 1e-3,
+            l.r3_mm * 1e-3,
+            l.rb_mm * 1e-3,
+            l.theta0_rad,
+            self.phase0_rad,
+        ]
+    }
+}
+
+/// One run's record, with its best design `x` (canonical: angles wrapped), its objective
+/// (`objective`, in the report's unit).
+fn run_record(o: &Outcome, x: &[f64; N_VARIABLES], objective: Option<f64>) -> RunRecord {
     RunRecord {
         seed: o.seed,
-        best_deg: o.best_value.to_degrees(),
+        best_objective: objective,
         feasible: o.feasible,
         violation: o.violation,
         status: o.status.as_str().to_string(),
@@ -455,6 +584,8 @@ fn best_analysis(
 fn conventions(spec: &SynthesisSpec) -> String {
     let schedule = if spec.objective == Objective::Rom {
         "objective rom: the swing over a full crank turn against the knee's range, phase-free (the crank then follows the gait by inversion; φ0 only places the constant-speed reference curve)".to_string()
+    } else if spec.objective == Objective::Energy {
+        "objective energy: the battery energy per stride of the drive with the crank on its schedule by inversion, phase-free (φ0 only places the constant-speed reference curve)".to_string()
     } else {
         format!(
             "crank turns once per gait cycle at constant speed ({}), θ1 = φ0 {} 2π·phase",
@@ -510,20 +641,30 @@ pub fn run(setup: &Setup, progress: &dyn Progress) -> Result<SynthesisOutcome, E
         })
         .ok_or_else(|| Error::Internal("no PSO runs".into()))?;
     let best_x = problem.canonical(&best_run.best_x);
-    let best = design_record(ev, &best_x);
-    let table5 = design_record(ev, &table5_best_phase(ev));
+    let extra = setup.design_objective.as_deref();
+    let best = design_record(ev, extra, &best_x);
+    let table5 = design_record(ev, extra, &table5_best_phase(ev));
+    let kind = ev.spec().objective;
     let runs: Vec<RunRecord> = reps
         .runs
         .iter()
-        .map(|o| run_record(o, &problem.canonical(&o.best_x)))
+        .map(|o| {
+            let x = problem.canonical(&o.best_x);
+            let f = match extra {
+                None => Some(o.best_value * kind.to_report()),
+                Some(_) => design_record(ev, extra, &x).objective,
+            };
+            run_record(o, &x, f)
+        })
         .collect();
-    let mut finals: Vec<f64> = runs.iter().map(|r| r.best_deg).collect();
+    let mut finals: Vec<f64> = runs.iter().filter_map(|r| r.best_objective).collect();
     finals.sort_by(f64::total_cmp);
     let spec = ev.spec();
     let analysis = best_analysis(spec, &best_x, setup.crank_torque_nm)?;
     Ok(SynthesisOutcome {
         target_source: spec.target.source.clone(),
         objective: spec.objective,
+        objective_unit: spec.objective.unit(),
         conventions: conventions(spec),
         knee_demand_nm: setup.knee_demand_nm,
         body_mass_kg: setup.body_mass_kg,
@@ -533,9 +674,9 @@ pub fn run(setup: &Setup, progress: &dyn Progress) -> Result<SynthesisOutcome, E
         time_per_run_ms: total_ms / setup.repeats as f64,
         total_time_ms: total_ms,
         feasible_runs: reps.feasible_runs,
-        best_deg: finals.first().copied().unwrap_or(f64::NAN),
-        median_deg: finals[finals.len() / 2],
-        worst_deg: finals.last().copied().unwrap_or(f64::NAN),
+        best_objective: finals.first().copied(),
+        median_objective: finals.get(finals.len() / 2).copied(),
+        worst_objective: finals.last().copied(),
         runs,
         best,
         table5,
@@ -630,7 +771,10 @@ mod tests {
         let a = run(&s, &NoProgress).unwrap();
         let b = run(&s, &NoProgress).unwrap();
         for (x, y) in a.runs.iter().zip(&b.runs) {
-            assert_eq!(x.best_deg.to_bits(), y.best_deg.to_bits());
+            assert_eq!(
+                x.best_objective.map(f64::to_bits),
+                y.best_objective.map(f64::to_bits)
+            );
             assert_eq!(x.linkage, y.linkage);
         }
     }

@@ -22,7 +22,7 @@ use crate::mechanism::drivetrain::{
     envelope,
 };
 use crate::mechanism::fourbar::KneeLinkage;
-use crate::mechanism::fourbar::fit::KneeTarget;
+use crate::mechanism::fourbar::fit::{KneeTarget, N_CONSTRAINTS};
 use crate::mechanism::fourbar::schedule::{CrankSchedule, ScheduleOptions, schedule};
 use crate::study::error::Error;
 use crate::study::fourbar::synthesize::DesignRecord;
@@ -271,7 +271,7 @@ pub(super) struct DriveInputs<'a> {
 }
 
 /// The envelope limits of `motor` with `driver`.
-fn limits(motor: &MotorSpec, driver: &DriverSection) -> Limits {
+pub(super) fn limits(motor: &MotorSpec, driver: &DriverSection) -> Limits {
     let motor_peak_current = motor.get(Field::PeakCurrent);
     let current = match (driver.current_limit.map(|c| c.si()), motor_peak_current) {
         (Some(d), Some(m)) if m < d => Some((m, "motor datasheet peak current".to_string())),
@@ -317,6 +317,7 @@ pub(super) fn evaluate(x: &DriveInputs<'_>) -> Result<DriveReport, Error> {
     let lim = limits(x.motor, x.driver);
     let opts = ScheduleOptions {
         dead_centre_tolerance_rad: x.drive.dead_centre_tolerance.si(),
+        ..ScheduleOptions::default()
     };
     let mut report = DriveReport {
         motor: MotorRecord {
@@ -447,18 +448,15 @@ fn thermal(x: &DriveInputs<'_>, cold: &DriveCycle, report: &mut DriveReport) -> 
         Err(e) => return Err(e.into()),
     };
     missing.dedup();
-    let (Some(model), Some(el), true) = (model, cold.electrical.as_ref(), missing.is_empty())
-    else {
+    let (Some(model), Some(_), true) = (model, cold.electrical.as_ref(), missing.is_empty()) else {
         t.missing = missing;
         return Ok(fallback);
     };
-    let mut walk = Walk::new(x.drive.walk.si(), cold.period_s, el.current_a.clone());
-    walk.ambient_temperature = x.drive.ambient.si();
-    walk.extra_loss = {
-        let h = cold.step_s();
-        cold.stride_energy().friction_j.max(0.0) / (h * n)
-    };
-    let out = model.walk(&walk)?;
+    let walk = walk_of(cold, x.drive).ok_or_else(|| Error::Internal("no currents".into()))?;
+    let out = model.walk(&Walk {
+        max_points: 1000,
+        ..walk
+    })?;
     t.winding_max_c = Some(out.winding_max_c);
     t.winding_steady_c = out.steady.as_ref().map(|s| s.winding_max_c);
     t.limit_c = Some(out.limit_c);
@@ -471,6 +469,19 @@ fn thermal(x: &DriveInputs<'_>, cold: &DriveCycle, report: &mut DriveReport) -> 
     };
     t.series = out.series;
     Ok(out.winding_max_c + CELSIUS_ZERO_K)
+}
+
+/// The walk of `[drive]` repeating the strides of `cold`: its currents, the ambient and the
+/// friction loss (spread evenly over the stride, heating the winding as `[drive]` friction
+/// is counted at the motor shaft), with one plotted point; `None` without an electrical model.
+pub(super) fn walk_of(cold: &DriveCycle, drive: &DriveSection) -> Option<Walk> {
+    let el = cold.electrical.as_ref()?;
+    let mut walk = Walk::new(drive.walk.si(), cold.period_s, el.current_a.clone());
+    walk.ambient_temperature = drive.ambient.si();
+    walk.extra_loss =
+        cold.stride_energy().friction_j.max(0.0) / (cold.step_s() * cold.len() as f64);
+    walk.max_points = 1;
+    Some(walk)
 }
 
 fn energy_record(c: &DriveCycle, driver: &DriverSection) -> Option<EnergyRecord> {
@@ -570,9 +581,12 @@ pub(super) fn design_verdict(
         disc_valid,
         "the disc does not validate".to_string(),
     )];
+    // The geometry's own constraints: the drive's (objective `energy`) are judged below on
+    // the full grid, with this design's motor.
     let broken: Vec<&str> = d
         .constraints
         .iter()
+        .take(N_CONSTRAINTS)
         .filter(|c| !c.met)
         .map(|c| c.name)
         .collect();

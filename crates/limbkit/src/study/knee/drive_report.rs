@@ -418,15 +418,19 @@ impl KneeOutcome {
                     .drive
                     .paragraph("The paper's design with its own motor"),
             );
-        let sched = self
-            .drive
-            .schedule_figure("crank_schedule", "designed knee");
-        set.add("crank_schedule.svg", sched.svg().map_err(|e| internal(&e))?)?;
-        set.add("crank_schedule.png", sched.png().map_err(|e| internal(&e))?)?;
-        sec.blocks.push(crate::report::Block::Svg {
-            caption: "Crank schedule of the designed knee (crank_schedule.svg)".into(),
-            svg: sched.svg().map_err(|e| internal(&e))?,
-        });
+        // Without a schedule (the design cannot follow the gait) there is nothing to draw; the
+        // paragraph above says why.
+        if !self.drive.cycle.is_empty() {
+            let sched = self
+                .drive
+                .schedule_figure("crank_schedule", "designed knee");
+            set.add("crank_schedule.svg", sched.svg().map_err(|e| internal(&e))?)?;
+            set.add("crank_schedule.png", sched.png().map_err(|e| internal(&e))?)?;
+            sec.blocks.push(crate::report::Block::Svg {
+                caption: "Crank schedule of the designed knee (crank_schedule.svg)".into(),
+                svg: sched.svg().map_err(|e| internal(&e))?,
+            });
+        }
         for f in [
             self.drive
                 .envelope_figure("motor_envelope", "designed knee"),

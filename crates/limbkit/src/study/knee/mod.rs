@@ -45,6 +45,7 @@
 //!    `thermal.csv`) and CAD exports (`cycloid/disc.svg|dxf|stl`, exported
 //!    only for a valid disc unless forced).
 
+pub mod design;
 pub mod drive;
 pub mod drive_report;
 pub mod gait;

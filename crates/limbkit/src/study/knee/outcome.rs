@@ -167,12 +167,15 @@ pub struct SynthesisSummary {
     pub feasible_runs: usize,
     /// Evaluations per run.
     pub evaluations_per_run: u64,
-    /// Best / median / worst final objective (deg).
-    pub best_deg: f64,
-    /// Median (deg).
-    pub median_deg: f64,
-    /// Worst (deg).
-    pub worst_deg: f64,
+    /// Unit of the objective values (`deg` for the angle objectives, `J` for `energy`).
+    pub objective_unit: &'static str,
+    /// Best final objective over the runs (`objective_unit`; `null`: no run's best design has
+    /// one).
+    pub best_objective: Option<f64>,
+    /// Median (`objective_unit`).
+    pub median_objective: Option<f64>,
+    /// Worst (`objective_unit`).
+    pub worst_objective: Option<f64>,
     /// Required |τ_knee/τ1| in stance.
     pub required_torque_ratio: f64,
     /// Conventions as text.

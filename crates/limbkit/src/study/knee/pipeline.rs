@@ -4,7 +4,9 @@
 //! chain) evaluated the same way.
 
 use std::f64::consts::{PI, TAU};
+use std::sync::Arc;
 
+use super::design::{DriveObjective, DriveObjectiveInputs};
 use super::drive::{self, DriveInputs, DriveReport};
 use super::gait::{GaitBytes, GaitInput, MomentCurve};
 use super::outcome::{
@@ -20,7 +22,9 @@ use crate::mechanism::drivetrain::check::{self, CycleSample, SamplePose};
 use crate::mechanism::drivetrain::{
     Drivetrain, Efficiency, PERRY_PHASES, Stage, StageRatio, StageTorque, Verdict,
 };
-use crate::mechanism::fourbar::fit::{CrankDirection, Evaluator, KneeTarget, SynthesisSpec};
+use crate::mechanism::fourbar::fit::{
+    CrankDirection, Evaluator, KneeTarget, Objective, SynthesisSpec,
+};
 use crate::mechanism::fourbar::{FourBar, KneeLinkage, KneeMap};
 use crate::progress::Progress;
 use crate::report::fmt_num;
@@ -29,7 +33,9 @@ use crate::study::cycloid::{self as cyc, CycloidOutcome, CycloidStudy, LoadSecti
 use crate::study::error::Error;
 use crate::study::fourbar::rows::reachable_stance_pose;
 use crate::study::fourbar::spec::{at_key, checked_optimizer};
-use crate::study::fourbar::synthesize::{self, DesignRecord, Setup, SynthesisOutcome, knee_target};
+use crate::study::fourbar::synthesize::{
+    self, DesignObjective, DesignRecord, Setup, SynthesisOutcome, knee_target,
+};
 use crate::units::Torque;
 
 /// The catalog name of seed 000's motor (only its 0.94 N·m peak torque is known).
@@ -106,12 +112,31 @@ fn run_one(
         n,
     };
     let (stance_demand, peak_demand) = demand_peaks(study, load);
+    let motor_spec = study.motor.spec()?;
+    let design_objective = (study.fourbar.objective == Objective::Energy)
+        .then(|| {
+            DriveObjective::new(&DriveObjectiveInputs {
+                study,
+                dt: &drive.dt,
+                motor: &motor_spec,
+                target: &gait.target,
+                moment: &gait.moment,
+                mass: gait.mass,
+                cycle_time: gait.cycle_time,
+                samples: n,
+            })
+            .map(|d| Arc::new(d) as Arc<dyn DesignObjective>)
+        })
+        .transpose()?;
     let (spec, so) = synthesis_step(
         study,
         &gait.target,
-        stance_demand,
-        drive.crank_torque,
-        gait.mass,
+        Demand {
+            stance: stance_demand,
+            crank_torque: drive.crank_torque,
+            mass: gait.mass,
+        },
+        design_objective,
         progress,
     )?;
 
@@ -119,7 +144,6 @@ fn run_one(
     let f = &study.fourbar;
     let crank_speed = f.crank_direction.sign() * TAU / gait.cycle_time;
     let motor_speed = drive.dt.fixed_ratio() * crank_speed;
-    let motor_spec = study.motor.spec()?;
     let ctx = DesignContext {
         study,
         spec: &spec,
@@ -173,9 +197,10 @@ fn run_one(
             runs: so.runs.len(),
             feasible_runs: so.feasible_runs,
             evaluations_per_run: so.evaluations_per_run,
-            best_deg: so.best_deg,
-            median_deg: so.median_deg,
-            worst_deg: so.worst_deg,
+            objective_unit: so.objective_unit,
+            best_objective: so.best_objective,
+            median_objective: so.median_objective,
+            worst_objective: so.worst_objective,
             required_torque_ratio: spec.required_torque_ratio,
             conventions: so.conventions.clone(),
         },
@@ -296,16 +321,29 @@ fn demand_peaks(study: &KneeStudy, load: CycleLoad<'_>) -> (f64, f64) {
     (stance_demand, peak_demand)
 }
 
+/// The synthesis's torque demand: the largest knee moment in the stance window (N·m), the
+/// torque at the crank (N·m) and the body mass (kg).
+struct Demand {
+    stance: f64,
+    crank_torque: f64,
+    mass: f64,
+}
+
 /// Step 3: the four-bar synthesis study on `target` with the stance torque constraint
-/// `stance_demand`/`crank_torque` (N·m, N·m) and the knee bearing's efficiency.
+/// `demand.stance`/`demand.crank_torque`, the knee bearing's efficiency and, for objective
+/// `energy`, the drive as objective (`design_objective`).
 fn synthesis_step(
     study: &KneeStudy,
     target: &KneeTarget,
-    stance_demand: f64,
-    crank_torque: f64,
-    mass: f64,
+    demand: Demand,
+    design_objective: Option<Arc<dyn DesignObjective>>,
     progress: &dyn Progress,
 ) -> Result<(SynthesisSpec, SynthesisOutcome), Error> {
+    let Demand {
+        stance: stance_demand,
+        crank_torque,
+        mass,
+    } = demand;
     let f = &study.fourbar;
     let bounds = f.bounds.si();
     let pso = checked_optimizer(&bounds, &f.pso, "fourbar.")?;
@@ -329,8 +367,8 @@ fn synthesis_step(
         efficiency: study.bearing.efficiency.si(),
         grashof: f.grashof,
     };
-    let setup = Setup {
-        evaluator: Evaluator::new(spec.clone()).map_err(|e| {
+    let evaluator = |spec: &SynthesisSpec| {
+        Evaluator::new(spec.clone()).map_err(|e| {
             at_key(
                 e,
                 &[
@@ -339,7 +377,22 @@ fn synthesis_step(
                     ("efficiency", "bearing.efficiency"),
                 ],
             )
-        })?,
+        })
+    };
+    // Objective `energy` runs in two stages: the `rom` synthesis with `[fourbar.pso]`, then the
+    // swarm over the drive (`[fourbar.drive_pso]`) started from its designs.
+    let first = SynthesisSpec {
+        objective: if spec.objective == Objective::Energy {
+            Objective::Rom
+        } else {
+            spec.objective
+        },
+        ..spec.clone()
+    };
+    let mut setup = Setup {
+        evaluator: evaluator(&first)?,
+        design_objective: None,
+        start: Vec::new(),
         bounds,
         knee_demand_nm: stance_demand,
         crank_torque_nm: crank_torque,
@@ -349,7 +402,26 @@ fn synthesis_step(
         seed: f.pso.seed,
     };
     let so = synthesize::run(&setup, progress)?;
-    Ok((spec, so))
+    let Some(drive) = design_objective else {
+        return Ok((spec, so));
+    };
+    let second = f.drive_pso();
+    setup.pso = checked_optimizer(&bounds, &second, "fourbar.drive_")?;
+    setup.repeats = second.repeats;
+    setup.seed = second.seed;
+    setup.evaluator = evaluator(&spec)?;
+    setup.design_objective = Some(drive);
+    setup.start = so.runs.iter().map(|r| r.design()).collect();
+    let mut so2 = synthesize::run(&setup, progress)?;
+    so2.conventions = format!(
+        "{}; the drive's swarm started from the best designs of the {} runs of the rom synthesis ({} feasible, {} evaluations each, best swing error {} deg)",
+        so2.conventions,
+        so.runs.len(),
+        so.feasible_runs,
+        so.evaluations_per_run,
+        fmt_num(so.best_objective.unwrap_or(f64::NAN), 4)
+    );
+    Ok((spec, so2))
 }
 
 /// The torque after each element up to the linkage input, at motor torque `tau`.

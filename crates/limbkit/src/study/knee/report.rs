@@ -766,13 +766,14 @@ impl KneeOutcome {
     /// The synthesis in brief, the designed linkage next to Table 5, and both drawings.
     fn linkage_section(&self, linkage_svg: String, table5_svg: String) -> Section {
         let mut linkage = Section::new("Four-bar linkage").paragraph(format!(
-            "{} PSO runs of {} evaluations ({} feasible); best objective {}°, median {}°. {}.",
+            "{} PSO runs of {} evaluations ({} feasible); best objective {} {unit}, median {} {unit}. {}.",
             self.synthesis.runs,
             self.synthesis.evaluations_per_run,
             self.synthesis.feasible_runs,
-            fmt_num(self.synthesis.best_deg, 4),
-            fmt_num(self.synthesis.median_deg, 4),
+            fmt_num(self.synthesis.best_objective.unwrap_or(f64::NAN), 4),
+            fmt_num(self.synthesis.median_objective.unwrap_or(f64::NAN), 4),
             self.synthesis.conventions,
+            unit = self.synthesis.objective_unit,
         ));
         linkage = linkage.table(
             "Designed linkage and Table 5 under the same objective",

@@ -479,8 +479,30 @@ pub struct FourbarSection {
     pub stance: [Ratio; 2],
     /// Design-variable bounds.
     pub bounds: BoundsSpec,
-    /// Optimizer settings.
+    /// Optimizer settings (objective `energy`: of its first stage, the `rom` synthesis whose
+    /// designs start the second).
     pub pso: PsoSpec,
+    /// Optimizer settings of objective `energy`'s second stage, the swarm over the drive
+    /// (default [`DRIVE_PSO`] with `pso`'s seed).
+    #[serde(default)]
+    pub drive_pso: Option<PsoSpec>,
+}
+
+/// The second stage's swarm of objective `energy` when `[fourbar.drive_pso]` is not given:
+/// 16 particles, 30 generations, 2 runs (each design costs a drive along the gait).
+pub const DRIVE_PSO: (usize, usize, usize) = (16, 30, 2);
+
+impl FourbarSection {
+    /// The swarm of objective `energy`'s second stage: `[fourbar.drive_pso]`, else
+    /// [`DRIVE_PSO`] with `[fourbar.pso]`'s seed.
+    pub fn drive_pso(&self) -> PsoSpec {
+        self.drive_pso.clone().unwrap_or(PsoSpec {
+            particles: DRIVE_PSO.0,
+            generations: DRIVE_PSO.1,
+            repeats: DRIVE_PSO.2,
+            seed: self.pso.seed,
+        })
+    }
 }
 
 fn six() -> usize {

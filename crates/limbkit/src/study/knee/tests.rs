@@ -21,12 +21,14 @@ fn light() -> String {
 }
 
 /// [`light`] with the paper's motor as the legacy `[motor]` values (0.94 N·m peak, η 0.98) in
-/// place of the catalog motor: the chain of ERRATA.md's hand calculations.
+/// place of the catalog motor: the chain of ERRATA.md's hand calculations. Without a datasheet
+/// the drive cannot be followed to the terminals, so the synthesis takes objective `rom`.
 fn paper_motor(text: &str) -> String {
     text.replace(
         "catalog = \"maxon_ec4pole30_305014\"",
         "peak_torque = \"0.94 N m\"\nefficiency = \"98 %\"",
     )
+    .replace("objective = \"energy\"", "objective = \"rom\"")
 }
 
 fn run_text(text: &str) -> KneeOutcome {
@@ -471,6 +473,81 @@ fn belt_ratios_are_tried_and_the_preferred_design_kept() {
         .unwrap_err();
     assert!(
         e.is_input_error() && e.to_string().contains("belt.ratios"),
+        "{e}"
+    );
+}
+
+/// Objective `energy`: the swarm's coarse drive (at most 50 samples, 2 substeps, 192 crank
+/// angles for the critical points) judges the chosen design as the check on the full grid
+/// (100 samples, 20 substeps, 2048 crank angles) does: the battery energy per stride, the peak
+/// current and the winding temperature agree within a few per cent.
+#[test]
+fn energy_objective_agrees_with_the_full_drive_check() {
+    let out = run_text(&light());
+    assert_eq!(out.synthesis.objective_unit, "J");
+    let best = &out.synthesis_outcome.best;
+    let coarse = best.objective.unwrap();
+    let fine = out.drive.energy.as_ref().unwrap().battery_with_regen_j;
+    eprintln!("energy coarse {coarse} fine {fine}");
+    assert!((coarse - fine).abs() < 0.03 * fine, "{coarse} vs {fine} J");
+    let g = |name: &str| {
+        best.constraints
+            .iter()
+            .find(|c| c.name == name)
+            .unwrap_or_else(|| panic!("{name}"))
+            .value
+    };
+    let current = out
+        .drive
+        .envelope
+        .iter()
+        .find(|c| c.name == "current")
+        .unwrap();
+    let worst = current.worst.as_ref().unwrap().value.abs();
+    let coarse_current = (g("drive: current <= current limit") + 1.0) * current.limit.unwrap();
+    eprintln!("current coarse {coarse_current} fine {worst}");
+    assert!((coarse_current - worst).abs() < 0.03 * worst);
+    let t = &out.drive.thermal;
+    let (limit, ambient) = (t.limit_c.unwrap(), t.ambient_c);
+    let coarse_hot =
+        g("drive: winding temperature over the walk <= limit") * (limit - ambient) + limit;
+    let fine_hot = t.winding_max_c.unwrap();
+    eprintln!("winding coarse {coarse_hot} fine {fine_hot}");
+    assert!((coarse_hot - fine_hot).abs() < 0.03 * (fine_hot - ambient));
+    // Table 5 under the same objective is driven by the study's motor too.
+    assert!(out.synthesis_outcome.table5.objective.is_some());
+    assert_eq!(
+        best.constraints.len(),
+        crate::mechanism::fourbar::fit::N_CONSTRAINTS + super::design::CONSTRAINT_NAMES.len()
+    );
+}
+
+/// Objective `energy` needs the motor's datasheet to the terminals and the winding, and a
+/// second-stage swarm that is a swarm; both are input errors naming the key.
+#[test]
+fn energy_objective_refuses_what_it_cannot_drive() {
+    let legacy = light().replace(
+        "catalog = \"maxon_ec4pole30_305014\"",
+        "peak_torque = \"0.94 N m\"",
+    );
+    let e = load(&src(&legacy))
+        .and_then(|s| run(&s, GaitBytes::default(), &NoProgress).map(|_| ()))
+        .unwrap_err();
+    let msg = e.to_string();
+    assert!(
+        e.is_input_error() && msg.contains("fourbar.objective"),
+        "{msg}"
+    );
+    for field in ["torque_constant", "terminal_resistance", "rotor_inertia"] {
+        assert_eq!(msg.matches(field).count(), 1, "{field} in {msg}");
+    }
+    let bad = light().replace("repeats = 2\nseed", "repeats = 0\nseed");
+    assert_ne!(bad, light());
+    let e = load(&src(&bad))
+        .and_then(|s| run(&s, GaitBytes::default(), &NoProgress).map(|_| ()))
+        .unwrap_err();
+    assert!(
+        e.is_input_error() && e.to_string().contains("fourbar.drive_pso"),
         "{e}"
     );
 }
