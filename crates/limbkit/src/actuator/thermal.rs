@@ -29,6 +29,12 @@
 //! ([`ThermalModel::periodic_state_by_iteration`]), and the closed form with the stride-average
 //! loss ([`ThermalModel::average_loss_steady_state`], exact for the mean when `α = 0`).
 //!
+//! **The walk's peak, fast** ([`ThermalModel::walk_peak`], `limbkit.thermal.walk_peak`): from
+//! ambient, every interval map has a non-negative matrix and offset, so the stride-start states
+//! only rise and the walk's hottest sample lies in its last stride, reached by N − 1
+//! applications of the composed map. A synthesis that judges thousands of designs by their
+//! walk uses it; the report's walk follows every sample.
+//!
 //! No equation of the papers is implemented here (seed 000 gives no thermal data).
 
 use serde::Serialize;
@@ -361,7 +367,8 @@ impl ThermalModel {
     }
 
     /// The hottest winding temperature over `walk` (°C): the same value as
-    /// [`ThermalModel::walk`]'s `winding_max_c`, found without following every sample.
+    /// [`ThermalModel::walk`]'s `winding_max_c`, found without following every sample
+    /// (`limbkit.thermal.walk_peak`).
     ///
     /// From ambient, the walk's stride-start states only rise: each sample's map
     /// x ↦ e^{Ah}x + g has a non-negative matrix (A is a Metzler matrix: its off-diagonal

@@ -30,6 +30,8 @@
 //!   [`ROM_SAMPLES`] crank angles and refined by false position on the closed-form rate) against
 //!   the target's range; its stance torque constraint is taken over the crank angles whose
 //!   knee angle lies in the stance window's knee range.
+//!   [`Objective::Energy`] judges the geometry as `Rom` does; its objective and the drive's
+//!   constraints come from the knee study (`crate::study::knee::design`).
 //! * **Constraints** (each scaled to be dimensionless, ≤ 0 when met):
 //!   1. assembly over the whole schedule: the crank turns fully, i.e.
 //!      max(r1 + rb − (r2 + r3), |r2 − r3| − |r1 − rb|)/(r2 + r3) ≤ 0 (exact, see

@@ -1,7 +1,7 @@
 //! The drive as the four-bar synthesis's objective (`[fourbar] objective = "energy"`): every
 //! linkage the particle swarm tries is driven along the gait by the study's motor, reducer and
-//! belt, and judged by the battery energy per stride (tag `limbkit.drive.energy`) under the
-//! drive's own constraints.
+//! belt, and judged by the battery energy per stride (tags `limbkit.design.energy`,
+//! `limbkit.drive.energy`) under the drive's own constraints.
 //!
 //! For a design x = (r1, r2, r3, rb, θ0, φ0) whose geometry assembles over a full crank turn:
 //! the crank schedule by inversion ([`crate::mechanism::fourbar::schedule`]) on

@@ -551,3 +551,35 @@ fn energy_objective_refuses_what_it_cannot_drive() {
         "{e}"
     );
 }
+
+/// Objective `energy` is deterministic: the same seed gives the same design and the same
+/// energy, bit for bit, on one thread and on several.
+#[test]
+fn energy_objective_same_seed_same_design_on_one_or_many_threads() {
+    let text = light();
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| run_text(&text));
+    let many = rayon::ThreadPoolBuilder::new()
+        .num_threads(3)
+        .build()
+        .unwrap()
+        .install(|| run_text(&text));
+    let key = |o: &KneeOutcome| {
+        let d = &o.synthesis_outcome.best;
+        (
+            d.linkage.r2_mm.to_bits(),
+            d.linkage.r3_mm.to_bits(),
+            d.linkage.rb_mm.to_bits(),
+            d.linkage.theta0_rad.to_bits(),
+            d.objective.map(f64::to_bits),
+            o.drive
+                .energy
+                .as_ref()
+                .map(|e| e.battery_with_regen_j.to_bits()),
+        )
+    };
+    assert_eq!(key(&one), key(&many));
+}
