@@ -41,6 +41,13 @@ fn bench(c: &mut Criterion) {
             knee::run(black_box(&long), knee::GaitBytes::default(), &NoProgress).expect("runs")
         })
     });
+    let mut rom = study.clone();
+    rom.fourbar.objective = limbkit::mechanism::fourbar::fit::Objective::Rom;
+    g.bench_function("knee_study_rom_objective_run", |b| {
+        b.iter(|| {
+            knee::run(black_box(&rom), knee::GaitBytes::default(), &NoProgress).expect("runs")
+        })
+    });
     g.bench_function("knee_study_default_run_and_outputs", |b| {
         b.iter(|| {
             let out = knee::run(black_box(&study), knee::GaitBytes::default(), &NoProgress)
