@@ -46,6 +46,16 @@ fn scale(m1: f64, m3: f64) -> [f64; 3] {
     [m1 / 2.91, m3 / 1.08, m3 / 1.08]
 }
 
+/// The drive the reference was computed with: Table 5 with La read as 0.121 mH and the printed
+/// Kb = 11.8e-3 V·s/rad (`DcMotor::ege_kucuk_2023_printed_kb`); limbkit's default preset now
+/// uses Ke = Kt (ERRATA.md). The comparison is of the discretisation, for any constants.
+fn reference_drive() -> DriveSpec {
+    DriveSpec {
+        motor: DcMotor::ege_kucuk_2023_printed_kb(),
+        ..DriveSpec::ege_kucuk_2023()
+    }
+}
+
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(1e-300)
 }
@@ -128,7 +138,7 @@ fn cycle_energies_match_the_reference_in_every_path() {
     let r = refs();
     let c = prosthesis();
     let t = Trajectory::seed001_table2();
-    let d = [DriveSpec::ege_kucuk_2023(); 3];
+    let d = [reference_drive(); 3];
     let s = SimSettings::default();
     let model = LoadDisturbanceModel::new(&c, &t, &d, &s).unwrap();
     for case in r["total_energy_load_disturbance"].as_array().unwrap() {
@@ -234,62 +244,169 @@ fn saturating_designs_fall_back_to_the_stepped_engine() {
     }
 }
 
-#[test]
-fn energy_balance_and_shaft_work() {
-    // Half a cycle, min → max at rest at both ends, so the links gain potential energy.
-    let c = prosthesis();
+/// Joint 1 from rest at θ_min to θ_max reached at 0.8 s still moving at 1.2 rad/s (and
+/// accelerating), the others likewise: every term of the audit is far from zero at the end.
+fn moving_end_trajectory() -> Trajectory {
     let (lo, hi) = (
         limbkit::trajectory::SEED001_THETA_MIN,
         limbkit::trajectory::SEED001_THETA_MAX,
     );
-    let t = Trajectory::new(
+    Trajectory::new(
         (0..3)
             .map(|j| {
+                let end = State {
+                    position: hi[j],
+                    velocity: 1.2,
+                    acceleration: 3.0,
+                };
                 Profile::Spline(
-                    QuinticSpline::from_states(
-                        &[0.0, 1.26],
-                        &[State::rest(lo[j]), State::rest(hi[j])],
-                    )
-                    .unwrap(),
+                    QuinticSpline::from_states(&[0.0, 0.8], &[State::rest(lo[j]), end]).unwrap(),
                 )
             })
             .collect(),
     )
-    .unwrap();
-    let mut d = DriveSpec::ege_kucuk_2023();
-    d.motor.back_emf_constant_v_s_per_rad = d.motor.torque_constant_n_m_per_a;
+    .unwrap()
+}
+
+/// The audits of both modes on `t`, with and without the voltage clamp acting, for a drive
+/// with gearbox efficiency 0.9 (so the gearbox-loss term is not zero), on the default grid
+/// (1 ms, 10 RK4 substeps).
+fn audits(t: &Trajectory) -> Vec<(String, limbkit::actuator::EnergyAudit)> {
+    let c = prosthesis();
     let s = SimSettings::default();
-    let model = LoadDisturbanceModel::new(&c, &t, &[d; 3], &s).unwrap();
-    let out = model.simulate(&[1.0; 3], false).unwrap();
-    let mut emf = 0.0;
-    for a in &out.actuators {
-        let e = &a.energy;
-        // ∫ v i dt equals the sum of its parts.
-        let parts = e.resistive_j + e.inductive_j + e.emf_j;
-        assert!(rel(parts, e.signed_energy_j) < 1e-6, "{a:?}");
-        // With Kb = Km, the EMF energy is the electromagnetic work on the shaft, which goes
-        // into the rotor's kinetic energy and the load: a mechanical balance integrated
-        // independently (trapezoid of τ_load ω / gb). Trapezoid error O(h²): 1e-5 relative.
-        let mech = a.load_work_j.unwrap() + a.rotor_kinetic_energy_change_j.unwrap();
+    let mut out = Vec::new();
+    for supply in [24.0, 7.0] {
+        let mut d = DriveSpec::ege_kucuk_2023();
+        d.gearbox.efficiency = 0.9;
+        d.motor.supply_voltage_v = supply;
+        let ld = LoadDisturbanceModel::new(&c, t, &[d; 3], &s)
+            .unwrap()
+            .simulate(&[1.0; 3], false)
+            .unwrap();
+        let plain = simulate_reference(&c, t, &[d; 3], &[1.0; 3], &s).unwrap();
+        // Coupled: the default study's gains for the link inertia (joint 1 carries ~260× the
+        // reflected rotor inertia), with this drive's motor and gearbox.
+        let src = StudySource::builtin("leg", leg::DEFAULT_STUDY);
+        let case = leg::load(&src)
+            .unwrap()
+            .prepare(&Default::default())
+            .unwrap();
+        let mut dc = [d; 3];
+        for (j, cd) in case
+            .coupled_drives(&[2.91, 1.08, 1.08])
+            .unwrap()
+            .iter()
+            .enumerate()
+        {
+            dc[j].gains = cd.gains;
+        }
+        let co = simulate_coupled(&c, t, &dc, &[1.0; 3], &s, false).unwrap();
+        assert!(co.status != SimStatus::Diverged, "{:?}", co.divergence);
+        let sat = |o: &limbkit::actuator::SimOutcome| {
+            o.actuators.iter().map(|a| a.saturated_steps).sum::<usize>()
+        };
+        if supply < 10.0 {
+            assert!(sat(&ld) > 0 && sat(&co) > 0, "the 7 V supply must saturate");
+        } else {
+            assert_eq!(sat(&ld), 0);
+        }
+        for (mode, o) in [
+            ("load-disturbance", &ld),
+            ("reference", &plain),
+            ("coupled", &co),
+        ] {
+            for a in &o.actuators {
+                out.push((format!("{mode} {supply} V joint {}", a.joint + 1), a.audit));
+            }
+        }
+        // Coupled: the load work of all joints is the links' energy change (chain.energy at
+        // both ends), a balance of its own.
+        let load: f64 = co.actuators.iter().map(|a| a.audit.load_work_j).sum();
+        let link = co.link_energy_change_j.unwrap();
         assert!(
-            (e.emf_j - mech).abs() <= 1e-5 * e.emf_j.abs().max(1e-3),
-            "joint {}: EMF {} J vs shaft work {mech} J",
-            a.joint,
-            e.emf_j
+            rel(load, link) < 1e-6,
+            "Σ load work {load} J vs links {link} J"
         );
-        emf += e.emf_j;
     }
-    // The load torques are the links' inverse dynamics, so over a rest-to-rest half cycle
-    // the EMF energy of all joints is the links' potential-energy gain (chain.energy), up to
-    // the tracking error (~1e-3 rad) that moves the load off the desired path.
-    let (_, v0) = c.energy(&lo, &[0.0; 3]).unwrap();
-    let (_, v1) = c.energy(&hi, &[0.0; 3]).unwrap();
-    assert!(v1 - v0 > 1.0);
-    assert!(
-        rel(emf, v1 - v0) < 1e-3,
-        "Σ EMF {emf} J vs ΔV {} J",
-        v1 - v0
-    );
+    out
+}
+
+#[test]
+fn energy_balance_closes_term_by_term_in_both_modes() {
+    let t = moving_end_trajectory();
+    for (what, a) in audits(&t) {
+        assert!(
+            a.closes(1e-6),
+            "{what}: residual {:e} of {a:?}",
+            a.relative_residual()
+        );
+        // Each term is integrated on its own: none is negligible at the 1e-6 level here, so
+        // the balance tests every one (see the perturbation test).
+        for (name, v) in limbkit::actuator::EnergyAudit::NAMES.iter().zip(a.terms()) {
+            assert!(v.abs() > 1e-5 * a.scale_j(), "{what}: {name} = {v} J");
+        }
+    }
+    // The seed-001 cycle with the default drive and settings closes too.
+    let c = prosthesis();
+    let s = SimSettings::default();
+    let model = LoadDisturbanceModel::new(
+        &c,
+        &Trajectory::seed001_table2(),
+        &[DriveSpec::ege_kucuk_2023(); 3],
+        &s,
+    )
+    .unwrap();
+    for a in &model.simulate(&[1.0; 3], false).unwrap().actuators {
+        assert!(a.audit.closes(1e-6), "{:e}", a.audit.relative_residual());
+        // With Ke = Kt the back-EMF energy is the shaft work.
+        assert!((a.audit.back_emf_j - a.audit.shaft_work_j).abs() <= 1e-6 * a.audit.scale_j());
+    }
+}
+
+#[test]
+fn the_energy_balance_fails_when_any_one_term_is_dropped_or_doubled() {
+    let t = moving_end_trajectory();
+    for (what, a) in audits(&t) {
+        assert!(a.closes(1e-6), "{what}");
+        for k in 0..8 {
+            for factor in [0.0, 2.0] {
+                let mut terms = a.terms();
+                terms[k] *= factor;
+                let p = limbkit::actuator::EnergyAudit::from_terms(terms);
+                assert!(
+                    !p.closes(1e-6),
+                    "{what}: {} × {factor} still closes ({:e})",
+                    limbkit::actuator::EnergyAudit::NAMES[k],
+                    p.relative_residual()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_printed_back_emf_constant_breaks_conservation() {
+    // Table 5's Kb = 11.8e-3 V·s/rad ≠ Km = 29.3e-3 N·m/A (La in mH so that it tracks): the
+    // electrical and mechanical balances each close, but the energy paid against the
+    // back-EMF is Kb/Km = 0.403 of the shaft work, so the conversion balance cannot.
+    // On the moving-end trajectory the links gain energy, so the shaft work is not ~0.
+    let c = prosthesis();
+    let s = SimSettings::default();
+    let model =
+        LoadDisturbanceModel::new(&c, &moving_end_trajectory(), &[reference_drive(); 3], &s)
+            .unwrap();
+    let out = model.simulate(&[1.0; 3], false).unwrap();
+    for a in &out.actuators[..2] {
+        let e = &a.audit;
+        assert!(e.electrical_residual_j().abs() < 1e-6 * e.scale_j());
+        assert!(e.mechanical_residual_j().abs() < 1e-6 * e.scale_j());
+        assert!(rel(e.back_emf_j / e.shaft_work_j, 11.8 / 29.3) < 1e-12);
+        assert!(
+            e.conversion_residual_j().abs() > 0.5 * e.shaft_work_j.abs(),
+            "{e:?}"
+        );
+        assert!(!e.closes(1e-6), "{e:?}");
+    }
 }
 
 #[test]
@@ -377,8 +494,9 @@ fn loop_stability_against_an_exact_discretisation() {
     // independently with SciPy (expm of the continuous motor over the held 1 ms, no RK4):
     // 0.9309943836 for La = 0.121 mH with the default gains, 1.0799331581 for La = 0.121 H.
     // RK4 with 10 substeps (hλ ≈ 0.29) matches the exact map to ~1e-4.
+    // (Both with Table 5's printed Kb, the constants the SciPy script used.)
     let s = SimSettings::default();
-    let d = DriveSpec::ege_kucuk_2023();
+    let d = reference_drive();
     let rho = limbkit::actuator::loop_spectral_radius(&d, &s);
     assert!((rho - 0.9309943836).abs() < 1e-3, "{rho}");
     let mut p = d;

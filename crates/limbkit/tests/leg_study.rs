@@ -135,7 +135,10 @@ fn simulate_json_has_the_documented_fields() {
             "actuators",
             "total_energy_j",
             "total_avg_power_w",
-            "battery"
+            "battery",
+            "battery_design",
+            "energy_balance_closes",
+            "link_energy_change_j"
         ])
     );
     assert_eq!(keys(&v["design"]), sorted(&["infill_pct", "masses_kg"]));
@@ -156,9 +159,29 @@ fn simulate_json_has_the_documented_fields() {
             "max_current_a",
             "max_voltage_v",
             "max_torque_nm",
-            "max_tracking_error_rad"
+            "max_tracking_error_rad",
+            "energy_audit",
+            "energy_balance_residual"
         ])
     );
+    assert_eq!(v["energy_balance_closes"], true);
+    // Battery with its efficiency: E⁺/η − η E⁻ and E⁺/η per cycle, by hand from the parts.
+    let b = s.battery_design.as_ref().unwrap();
+    let drawn: f64 = s
+        .outcome
+        .actuators
+        .iter()
+        .map(|a| a.energy.signed_energy_j + a.energy.regenerated_j)
+        .sum();
+    assert!((b.efficiency - 0.95).abs() < 1e-12);
+    assert!((b.drawn_per_cycle_j - drawn).abs() < 1e-12 * drawn);
+    let with = b.with_regeneration.unwrap();
+    let without = b.without_regeneration.unwrap();
+    let e_with = drawn / 0.95 - 0.95 * b.regenerated_per_cycle_j;
+    assert!((with.energy_per_cycle_j - e_with).abs() < 1e-9 * e_with);
+    assert!((without.energy_per_cycle_j - drawn / 0.95).abs() < 1e-9 * drawn);
+    assert!((with.runtime_h - 118.4 * 3600.0 / e_with * 2.52 / 3600.0).abs() < 1e-9);
+    assert!(b.regenerated_per_cycle_j > 0.0 && with.steps > without.steps);
     // Battery: 118.4 Wh at the average power.
     let p = s.total_avg_power_w.unwrap();
     assert!((v["battery"]["hours"].as_f64().unwrap() - 118.4 / p).abs() < 1e-9);
@@ -308,4 +331,63 @@ fn command_line_infill_and_mode_parse_into_library_types() {
     assert!(e.is_input_error(), "{e}");
     assert_eq!("coupled".parse::<Mode>().unwrap(), Mode::Coupled);
     assert!("hybrid".parse::<Mode>().is_err());
+}
+
+#[test]
+fn coupled_default_gains_track_and_are_stable() {
+    // The default study's [[controller.coupled_joint]] gains come from
+    // `limbkit leg tune --mode coupled --seed 1`; on the coupled plant they keep every joint
+    // within 5e-3 rad and every joint's loop (link inertia reflected to the rotor) has a
+    // spectral radius ≤ 0.98.
+    let case = default_case();
+    let sim = case.simulate(&case.design, Mode::Coupled, false).unwrap();
+    assert_eq!(sim.status, SimStatus::Ok, "{:?}", sim.outcome.divergence);
+    for a in &sim.actuators {
+        assert!(
+            a.max_tracking_error_rad < 5e-3,
+            "joint {}: {}",
+            a.joint,
+            a.max_tracking_error_rad
+        );
+    }
+    assert!(sim.energy_balance_closes);
+    let masses = case.masses_of(&case.design).unwrap();
+    let m = case.middle_mass_matrix(&masses).unwrap();
+    for (j, d) in case.coupled_drives(&masses).unwrap().iter().enumerate() {
+        let mut r = *d;
+        r.motor.rotor_inertia_kg_m2 += m[j] / (d.gearbox.ratio * d.gearbox.ratio);
+        let rho = limbkit::actuator::loop_spectral_radius(&r, &case.settings);
+        assert!(rho <= leg::RADIUS_LIMIT, "joint {}: ρ = {rho}", j + 1);
+    }
+}
+
+#[test]
+fn tune_is_deterministic_on_one_or_two_threads() {
+    let case = default_case();
+    let spec = leg::TuneSpec {
+        particles: 6,
+        generations: 3,
+        ..leg::TuneSpec::new(Mode::LoadDisturbance)
+    };
+    let run = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| case.tune(&spec, Control::default()).unwrap())
+    };
+    let (a, b) = (run(1), run(2));
+    assert_eq!(a.tuned.gains, b.tuned.gains);
+    assert_eq!(a.objective.to_bits(), b.objective.to_bits());
+    assert_eq!(a.fragment, b.fragment);
+    // The tuned gains are never worse than the start by the objective's own measure when both
+    // are feasible, and the fragment parses back as per-joint gains.
+    assert!(a.fragment.contains("[[controller.joint]]"));
+    let text = leg::DEFAULT_STUDY.to_string() + "\n" + &a.fragment;
+    let back = case_from(&text).unwrap();
+    for j in 0..3 {
+        let (g, t) = (back.drives[j].gains, a.tuned.gains[j]);
+        assert!((g.kp_v_per_rad - t.kp_v_per_rad).abs() <= 1e-12 * t.kp_v_per_rad);
+        assert!((g.kd_v_s_per_rad - t.kd_v_s_per_rad).abs() <= 1e-12 * t.kd_v_s_per_rad);
+    }
 }

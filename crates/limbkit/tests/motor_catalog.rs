@@ -59,6 +59,15 @@ fn every_catalog_file_loads_with_a_source_for_every_value() {
 fn every_catalog_motor_passes_every_check_it_can_run() {
     for m in catalog::catalog().unwrap() {
         let c = m.consistency();
+        if m.id == "ege_kucuk_2023_printed" {
+            // Seed 001 Table 5 as printed: Kb = 11.8e-3 V·s/rad ≠ Km = 29.3e-3 N·m/A, so
+            // Kt = 1/Kv fails by 29.3/11.8 − 1 = +148 % (ERRATA.md); nothing else can fail.
+            let failed = c.failed();
+            assert_eq!(failed.len(), 1, "{failed:#?}");
+            assert_eq!(failed[0].check, Check::TorqueConstant);
+            assert_eq!(c.status, ConsistencyStatus::Inconsistent);
+            continue;
+        }
         assert!(c.failed().is_empty(), "{}: {:#?}", m.id, c.failed());
         assert_ne!(c.status, ConsistencyStatus::Inconsistent, "{}", m.id);
         // Findings come in Check::ALL order (a check may give two, one per thermal node).

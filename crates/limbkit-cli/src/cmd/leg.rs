@@ -6,7 +6,7 @@ use std::sync::atomic::Ordering;
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
-use limbkit::actuator::{MOTOR_PRESETS, Mode};
+use limbkit::actuator::Mode;
 use limbkit::optimize::Control;
 use limbkit::study::leg::{self, InfillPair, LegCase, LegStudy};
 
@@ -30,6 +30,35 @@ pub(crate) enum LegCommand {
     /// Choose the infill that minimises the energy per cycle: exhaustive oracle and PSO
     /// repeats, Table 6/7-like rows (seed 001 Sections 6-8).
     Optimize(LegOptimizeArgs),
+    /// Find PID gains per joint for the simulated plant: a seeded PSO over log-gains
+    /// minimising ITAE plus an energy weight, with every loop's spectral radius ≤ 0.98, no
+    /// sustained saturation and tracking within the tolerance; prints the gains as a
+    /// study-file fragment.
+    Tune(TuneArgs),
+}
+
+/// Arguments of `limbkit leg tune`.
+#[derive(Debug, Args)]
+pub(crate) struct TuneArgs {
+    /// Study file (TOML). Without it, the built-in paper case runs.
+    pub study: Option<PathBuf>,
+    /// The plant: coupled (motors and links integrated together) or load-disturbance.
+    #[arg(long, default_value = "coupled", value_parser = PossibleValuesParser::new(Mode::NAMES).try_map(|s| s.parse::<Mode>()))]
+    pub mode: Mode,
+    /// Seed of the PSO (same seed, same gains, with any number of threads).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Swarm size.
+    #[arg(long, default_value_t = 16)]
+    pub particles: usize,
+    /// Generations after the initial swarm.
+    #[arg(long, default_value_t = 24)]
+    pub generations: usize,
+    /// Energy weight w of the objective ITAE/(tol·T²/2) + w·E/E_start.
+    #[arg(long, default_value_t = 0.1)]
+    pub energy_weight: f64,
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `limbkit leg simulate`.
@@ -48,9 +77,11 @@ pub(crate) struct SimulateArgs {
     /// The design: link-1 and links-2-3 infill (%), e.g. 60,60 [default: the study's].
     #[arg(long, value_name = "A,B")]
     pub infill: Option<InfillPair>,
-    /// Motor preset: ege_kucuk_2023 (La read as 0.121 mH) or ege_kucuk_2023_printed
-    /// (Table 5 as printed, La = 0.121 H) [default: the study's].
-    #[arg(long, value_name = "PRESET", value_parser = PossibleValuesParser::new(MOTOR_PRESETS))]
+    /// Motor: a preset, ege_kucuk_2023 (Table 5, La read as 0.121 mH, Ke = Kt),
+    /// ege_kucuk_2023_printed (Table 5 as printed: La = 0.121 H, Kb ≠ Km) or
+    /// ege_kucuk_2023_printed_kb (La in mH, printed Kb), or any catalog motor
+    /// (`limbkit motor list`, e.g. maxon_ec45flat_70w_24v) [default: the study's].
+    #[arg(long, value_name = "NAME")]
     pub motor: Option<String>,
     #[command(flatten)]
     pub output: OutputArgs,
@@ -72,6 +103,7 @@ pub(crate) fn run(args: &LegArgs, quiet: bool) -> Result<(), CliError> {
     match &args.command {
         LegCommand::Simulate(a) => simulate(a),
         LegCommand::Optimize(a) => optimize(a, quiet),
+        LegCommand::Tune(a) => tune(a, quiet),
     }
 }
 
@@ -126,6 +158,12 @@ fn simulate(a: &SimulateArgs) -> Result<(), CliError> {
                 );
             }
             print_table(&sim.table());
+            let b = sim.battery_line();
+            if !b.is_empty() {
+                println!("{b}");
+            }
+            println!("{}", sim.balance_line());
+            print_table(&sim.energy_table());
         }
     }
     Ok(())
@@ -172,6 +210,49 @@ fn optimize(a: &LegOptimizeArgs, quiet: bool) -> Result<(), CliError> {
             out.details.n_designs,
             out.pso.repeats.len()
         );
+    }
+    Ok(())
+}
+
+fn tune(a: &TuneArgs, quiet: bool) -> Result<(), CliError> {
+    let (_src, _study, case) = prepare(a.study.as_deref(), None)?;
+    a.output.precheck()?;
+    let spec = leg::TuneSpec {
+        mode: a.mode,
+        seed: a.seed,
+        particles: a.particles,
+        generations: a.generations,
+        energy_weight: a.energy_weight,
+    };
+    let cancel = cancel_flag(quiet);
+    let bar = Bar::new(quiet);
+    let out = case.tune(
+        &spec,
+        Control {
+            cancel: Some(cancel),
+            progress: &bar,
+        },
+    )?;
+    if a.output.out.is_some() {
+        a.output.write(&out.outputs()?)?;
+    }
+    match a.output.format {
+        Format::Json => a.output.print_json(&out)?,
+        Format::Table => {
+            println!(
+                "leg tune ({} mode, seed {}, {} evaluations): {}",
+                spec.mode,
+                spec.seed,
+                out.evaluations,
+                if out.feasible {
+                    "every constraint met"
+                } else {
+                    "NO gain set met every constraint; the best found is shown"
+                }
+            );
+            print_table(&out.table());
+            print!("{}", out.fragment);
+        }
     }
     Ok(())
 }

@@ -315,7 +315,20 @@ impl LoadDisturbanceModel {
         reference: &JointReference<'_>,
         trace: Option<JointTrace<'_>>,
     ) -> Result<JointRun, ActuatorError> {
-        let args = (&self.drives[j], &self.maps[j], &self.grid, &self.settings);
+        self.run_drive_as::<FULL>(j, &self.drives[j], scale, reference, trace)
+    }
+
+    /// [`Self::run_stepped_as`] with `drive` in place of joint `j`'s own (same motor and
+    /// gearbox, so the same RK4 map; other gains).
+    fn run_drive_as<const FULL: bool>(
+        &self,
+        j: usize,
+        drive: &DriveSpec,
+        scale: &[f64],
+        reference: &JointReference<'_>,
+        trace: Option<JointTrace<'_>>,
+    ) -> Result<JointRun, ActuatorError> {
+        let args = (drive, &self.maps[j], &self.grid, &self.settings);
         if self.n == 3 {
             let (s0, s1, s2) = (scale[0], scale[1], scale[2]);
             let basis = &self.basis;
@@ -564,6 +577,84 @@ impl LoadDisturbanceModel {
             divergence,
             simulated,
             tr,
+        ))
+    }
+
+    /// The stepped closed loop for mass scales `scale` with joint `j` under `gains[j]` in place
+    /// of the model's own gains (same motors, gearboxes and settings): every figure of
+    /// [`SimOutcome`] but the time series, for gain tuning. A joint whose loop under its new
+    /// gains is unstable ([`loop_spectral_radius`] > 1) ends the run [`SimStatus::Diverged`].
+    ///
+    /// # Errors
+    /// [`ActuatorError::Parameter`] for a wrong number of scales or gains, a negative scale or
+    /// an invalid gain.
+    pub fn simulate_with_gains(
+        &self,
+        scale: &[f64],
+        gains: &[super::pid::PidGains],
+    ) -> Result<SimOutcome, ActuatorError> {
+        self.check_scale(scale)?;
+        if gains.len() != self.n {
+            return Err(param("gains", gains.len(), "need one gain set per joint"));
+        }
+        let drives: Vec<DriveSpec> = (0..self.n)
+            .map(|j| DriveSpec {
+                gains: gains[j],
+                ..self.drives[j]
+            })
+            .collect();
+        for (j, d) in drives.iter().enumerate() {
+            d.gains.validate(&format!("drive[{j}].controller"))?;
+        }
+        let runs: Vec<_> = (0..self.n)
+            .into_par_iter()
+            .map(|j| {
+                let feedforward = self.feedforward(j, scale);
+                let reference = JointReference {
+                    theta: &self.theta[j],
+                    feedforward: &feedforward,
+                };
+                self.run_drive_as::<true>(j, &drives[j], scale, &reference, None)
+            })
+            .collect();
+        let mut results = Vec::with_capacity(self.n);
+        let mut divergence: Option<Divergence> = None;
+        let mut simulated = self.grid.duration();
+        for (j, run) in runs.into_iter().enumerate() {
+            let run = run?;
+            if let Some((t, reason)) = run.divergence {
+                if divergence.as_ref().is_none_or(|d| t < d.t_s) {
+                    divergence = Some(Divergence {
+                        joint: j,
+                        t_s: t,
+                        reason,
+                    });
+                }
+                simulated = simulated.min(run.simulated_s);
+            }
+            results.push(run.result);
+        }
+        if divergence.is_none() {
+            divergence = (0..self.n).find_map(|j| {
+                let rho = loop_spectral_radius(&drives[j], &self.settings);
+                (rho.is_nan() || rho > STABLE_RADIUS).then(|| Divergence {
+                    joint: j,
+                    t_s: self.grid.t0,
+                    reason: format!(
+                        "the PID-motor loop of joint {} is unstable (spectral radius {rho:.4} per sample > 1)",
+                        j + 1
+                    ),
+                })
+            });
+        }
+        Ok(SimOutcome::assemble(
+            Mode::LoadDisturbance,
+            &self.grid,
+            &self.settings,
+            results,
+            divergence,
+            simulated,
+            None,
         ))
     }
 

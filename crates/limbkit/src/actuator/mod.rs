@@ -33,6 +33,7 @@ pub use motor::{DcMotor, Gearbox, MOTOR_PRESETS};
 pub use pid::{DiscretePid, PidGains, PidStep};
 pub use power::{EnergyAccumulator, EnergyParts, Regeneration};
 pub use sim::{
-    ActuatorResult, Divergence, DriveSpec, Feedforward, Grid, Mode, Rk4Map, SimOutcome,
-    SimSettings, SimStatus, Trace, loop_spectral_radius, simulate_coupled, simulate_reference,
+    ActuatorResult, Divergence, DriveSpec, EnergyAudit, Feedforward, Grid, Mode, Rk4Map,
+    SimOutcome, SimSettings, SimStatus, Trace, loop_spectral_radius, simulate_coupled,
+    simulate_reference,
 };

@@ -4,39 +4,53 @@
 //! The armature circuit and the rotor obey
 //!
 //! ```text
-//! La di/dt = v − Ra i − Kb ω_m          (armature: voltage v, current i)
-//! Jm dω_m/dt = Km i − τ_load / (gb η)   (rotor: speed ω_m, load τ_load at the joint)
+//! La di/dt = v − Ra i − Ke ω_m          (armature: voltage v, current i)
+//! Jm dω_m/dt = Kt i − τ_load / (gb η)   (rotor: speed ω_m, load τ_load at the joint)
 //! θ = θ_m / gb                          (joint angle from the motor angle)
 //! ```
 //!
 //! with rotor inertia `Jm` (kg·m²), armature resistance `Ra` (Ω) and inductance `La` (H),
-//! torque constant `Km` (N·m/A), back-EMF constant `Kb` (V·s/rad), supply voltage `Va` (V),
-//! gear ratio `gb` (motor speed / joint speed) and gearbox efficiency `η` (applied to the load
-//! the motor sees, in both directions; the paper gives none, so the presets use η = 1).
+//! torque constant `Kt` (the paper's `Km`, N·m/A), back-EMF constant `Ke` (the paper's `Kb`,
+//! V·s/rad), supply voltage `Va` (V), gear ratio `gb` (motor speed / joint speed) and gearbox
+//! efficiency `η` (applied to the load the motor sees, in both directions; the paper gives
+//! none, so the presets use η = 1).
 //!
 //! ## Table 5 and its two doubtful values (ERRATA.md, "Trajectory, motor, stiffness, battery")
-//! * `Km = 29.3e-3 N·m/A` but `Kb = 1.18e-2 V·s/rad`. For an ideal motor in SI the two are the
-//!   same number; with `Km ≠ Kb` the electrical power spent against the back-EMF (`Kb ω i`) is
-//!   not the mechanical power delivered (`Km i ω`), so the energy balance does not close. The
-//!   presets keep both printed values (the paper's results depend on them); a study can set
-//!   `Kb = Km` to get a physically consistent motor.
+//! * `Km = 29.3e-3 N·m/A` but `Kb = 1.18e-2 V·s/rad`. For a motor in SI the two are the same
+//!   number (the power spent against the back-EMF, `Ke ω i`, *is* the electromagnetic power on
+//!   the shaft, `Kt i ω`); with `Kb ≠ Km` the motor creates 29.3/11.8 = 2.48 times more shaft
+//!   work than it draws for it, and no energy balance closes. The default preset
+//!   [`DcMotor::ege_kucuk_2023`] therefore uses `Ke = Kt = Km = 29.3e-3` (SI);
+//!   [`DcMotor::ege_kucuk_2023_printed`] keeps Table 5 exactly as printed and
+//!   [`DcMotor::ege_kucuk_2023_printed_kb`] keeps the printed `Kb` with La read as 0.121 mH
+//!   (the paper's constants at a trackable inductance, to show what `Kb ≠ Km` does). The
+//!   catalog's consistency check flags the printed pair (`limbkit motor check
+//!   ege_kucuk_2023_printed`: `Kt = 1/Kv` fails by +148 %).
 //! * `La = 0.121 H` gives an electrical time constant `La/Ra = 0.35 s`, implausible for a motor
 //!   with `Ra = 0.346 Ω` (0.121 mH, i.e. 0.35 ms, is what such a motor has). It also makes
 //!   tracking impossible: the closed-loop characteristic polynomial under a PID,
-//!   `La Jm s⁴ + Ra Jm s³ + Km (Kb + Kd') s² + Km Kp' s + Km Ki'` (gains per motor radian), has
+//!   `La Jm s⁴ + Ra Jm s³ + Kt (Ke + Kd') s² + Kt Kp' s + Kt Ki'` (gains per motor radian), has
 //!   its two leading coefficients fixed by the motor, so the poles of any PID sum to
 //!   `−Ra/La = −2.86 s⁻¹` whatever the gains: at least one of the four has a real part of
 //!   −0.71 s⁻¹ or slower (a time constant of 1.4 s or more, against a 2.52 s cycle); and from
 //!   rest with `i = 0` the current can rise at most at `Va/La = 24/0.121 ≈ 198 A/s`, while
 //!   the load at the start of the seed-001 cycle needs several amperes within milliseconds.
 //!   In limbkit's load-disturbance simulation (`tests/leg.rs`) the default gains make that
-//!   loop unstable (discrete spectral radius 1.08 per sample), and every stable gain set of a
-//!   grid leaves joints 1–2 more than 0.5 rad off the trajectory, against the paper's
-//!   ~5e-3 rad. [`DcMotor::ege_kucuk_2023`] therefore reads La as 0.121 mH (and says so in
-//!   its name and in reports); [`DcMotor::ege_kucuk_2023_printed`] keeps 0.121 H.
+//!   loop unstable, and every stable gain set of a grid leaves joints 1–2 more than 0.5 rad
+//!   off the trajectory, against the paper's ~5e-3 rad. [`DcMotor::ege_kucuk_2023`] therefore
+//!   reads La as 0.121 mH (and says so in its name and in reports);
+//!   [`DcMotor::ege_kucuk_2023_printed`] keeps 0.121 H.
+//!
+//! ## Catalog motors
+//! [`DcMotor::from_catalog`] makes the model of any catalog motor
+//! ([`crate::actuator::catalog`]): `Jm`, phase-to-phase `R` and `L`, `Kt`, `Ke = 1/Kv` (or `Kt`
+//! when `Kv` is not printed), the nominal voltage as `Va`, and its continuous and peak torque
+//! ratings. A brushless motor under six-step commutation is modelled by its phase-to-phase
+//! values as a DC motor (limbkit's approximation; the drive's commutation losses are left out).
 
 use serde::Serialize;
 
+use super::catalog::{Field, MotorError, MotorSpec};
 use super::error::ActuatorError;
 use crate::papers::ege_kucuk_2023::motor as table5;
 
@@ -49,15 +63,18 @@ pub struct DcMotor {
     pub resistance_ohm: f64,
     /// Armature inductance `La` (H).
     pub inductance_h: f64,
-    /// Torque constant `Km` (N·m/A).
+    /// Torque constant `Kt` (seed 001's `Km`, N·m/A).
     pub torque_constant_n_m_per_a: f64,
-    /// Back-EMF constant `Kb` (V·s/rad).
+    /// Back-EMF constant `Ke` (seed 001's `Kb`, V·s/rad); equal to `Kt` in SI for a motor that
+    /// conserves energy.
     pub back_emf_constant_v_s_per_rad: f64,
     /// Supply (armature) voltage limit `Va` (V): the controller output is clamped to ±Va.
     pub supply_voltage_v: f64,
-    /// Rated continuous torque at the motor shaft (N·m), if known (reported, not enforced).
+    /// Rated continuous torque at the motor shaft (N·m), if known (the design space's RMS
+    /// current limit is this / `Kt`; not enforced by a simulation).
     pub continuous_torque_n_m: Option<f64>,
-    /// Peak torque at the motor shaft (N·m), if known (reported, not enforced).
+    /// Peak torque at the motor shaft (N·m), if known (the design space's torque limit; not
+    /// enforced by a simulation).
     pub peak_torque_n_m: Option<f64>,
 }
 
@@ -71,7 +88,11 @@ pub struct Gearbox {
 }
 
 /// The motor presets limbkit knows, by name.
-pub const MOTOR_PRESETS: [&str; 2] = ["ege_kucuk_2023", "ege_kucuk_2023_printed"];
+pub const MOTOR_PRESETS: [&str; 3] = [
+    "ege_kucuk_2023",
+    "ege_kucuk_2023_printed",
+    "ege_kucuk_2023_printed_kb",
+];
 
 fn check(field: &str, v: f64, ok: bool, reason: &str) -> Result<(), ActuatorError> {
     if v.is_finite() && ok {
@@ -86,10 +107,20 @@ fn check(field: &str, v: f64, ok: bool, reason: &str) -> Result<(), ActuatorErro
 }
 
 impl DcMotor {
-    /// Seed 001 Table 5 with the armature inductance read as **0.121 mH** (printed: 0.121 H,
-    /// see the module documentation); `Km` and `Kb` as printed. No torque ratings (Table 5 gives
-    /// none; seed001.table5).
+    /// Seed 001 Table 5 made consistent: the armature inductance read as **0.121 mH** (printed:
+    /// 0.121 H) and `Ke = Kt = Km = 29.3e-3` in SI (printed `Kb`: 11.8e-3 V·s/rad; module
+    /// documentation). No torque ratings (Table 5 gives none; seed001.table5).
     pub fn ege_kucuk_2023() -> Self {
+        Self {
+            back_emf_constant_v_s_per_rad: table5::TORQUE_CONSTANT,
+            ..Self::ege_kucuk_2023_printed_kb()
+        }
+    }
+
+    /// Seed 001 Table 5 with La read as 0.121 mH but the printed `Kb = 1.18e-2 V·s/rad ≠ Km`:
+    /// the paper's constants at a trackable inductance. Its energy balance does not close: the
+    /// back-EMF energy is `Kb/Km = 0.40` of the shaft work (seed001.table5).
+    pub fn ege_kucuk_2023_printed_kb() -> Self {
         Self {
             // The printed "0.121 Henry" read as millihenry (ERRATA.md).
             inductance_h: table5::INDUCTANCE_PRINTED * 1e-3,
@@ -99,7 +130,8 @@ impl DcMotor {
 
     /// Seed 001 Table 5 exactly as printed: Jm = 96.6e-7 kg·m², Ra = 0.346 Ω, La = 0.121 H,
     /// Km = 29.3e-3 N·m/A, Kb = 1.18e-2 V·s/rad, Va = 24 V. With this La no ±24 V controller
-    /// tracks the seed-001 trajectory (module documentation; seed001.table5).
+    /// tracks the seed-001 trajectory, and with `Kb ≠ Km` no energy balance closes (module
+    /// documentation; seed001.table5).
     pub fn ege_kucuk_2023_printed() -> Self {
         Self {
             rotor_inertia_kg_m2: table5::ROTOR_INERTIA,
@@ -113,6 +145,55 @@ impl DcMotor {
         }
     }
 
+    /// The DC-motor model of a catalog motor (module documentation): `Jm`, `R` (25 °C, phase
+    /// to phase), `L`, `Kt`, `Ke = 1/Kv` (`Kt` if `Kv` is not printed), `Va` = the nominal
+    /// voltage, the continuous torque and the torque limit ([`MotorSpec::torque_limit`]: rated
+    /// peak, else `Kt` × peak current, else the stall torque).
+    ///
+    /// # Errors
+    /// [`MotorError::Missing`] naming the values the datasheet lacks.
+    pub fn from_catalog(spec: &MotorSpec) -> Result<Self, MotorError> {
+        let need = [
+            Field::RotorInertia,
+            Field::TerminalResistance,
+            Field::TerminalInductance,
+            Field::NominalVoltage,
+        ];
+        let mut missing: Vec<String> = spec
+            .missing(&need)
+            .iter()
+            .map(|f| f.key().to_string())
+            .collect();
+        let kt = spec.torque_constant();
+        if kt.is_none() {
+            missing.push("torque_constant (or speed_constant)".into());
+        }
+        let (Some(jm), Some(r), Some(l), Some(v), Some(kt)) = (
+            spec.get(Field::RotorInertia),
+            spec.get(Field::TerminalResistance),
+            spec.get(Field::TerminalInductance),
+            spec.get(Field::NominalVoltage),
+            kt,
+        ) else {
+            return Err(MotorError::Missing {
+                motor: spec.id.clone(),
+                fields: missing,
+                purpose: "the DC-motor model of the leg study needs Jm, R, L, Kt and the voltage"
+                    .into(),
+            });
+        };
+        Ok(Self {
+            rotor_inertia_kg_m2: jm,
+            resistance_ohm: r,
+            inductance_h: l,
+            torque_constant_n_m_per_a: kt,
+            back_emf_constant_v_s_per_rad: spec.speed_constant().map_or(kt, |kv| 1.0 / kv),
+            supply_voltage_v: v,
+            continuous_torque_n_m: spec.continuous_torque(),
+            peak_torque_n_m: spec.torque_limit(),
+        })
+    }
+
     /// The preset called `name` (see [`MOTOR_PRESETS`]).
     ///
     /// # Errors
@@ -121,6 +202,7 @@ impl DcMotor {
         match name {
             "ege_kucuk_2023" => Ok(Self::ege_kucuk_2023()),
             "ege_kucuk_2023_printed" => Ok(Self::ege_kucuk_2023_printed()),
+            "ege_kucuk_2023_printed_kb" => Ok(Self::ege_kucuk_2023_printed_kb()),
             _ => Err(ActuatorError::UnknownPreset {
                 name: name.to_string(),
                 known: MOTOR_PRESETS.join(", "),
@@ -205,6 +287,28 @@ impl DcMotor {
     pub fn stall_current_a(&self) -> f64 {
         self.supply_voltage_v / self.resistance_ohm
     }
+
+    /// Relative mismatch of the back-EMF and torque constants, `(Ke − Kt)/Kt` (1; 0 for a
+    /// motor that conserves energy, −0.597 for Table 5 as printed).
+    pub fn back_emf_mismatch(&self) -> f64 {
+        (self.back_emf_constant_v_s_per_rad - self.torque_constant_n_m_per_a)
+            / self.torque_constant_n_m_per_a
+    }
+
+    /// The largest motor speed at which the supply can still drive current `i` (A) into the
+    /// winding, `(Va − Ra |i|)/Ke` (rad/s at the motor; the no-load speed for `i = 0`; 0 if
+    /// the resistive drop alone exceeds `Va`).
+    pub fn voltage_limited_speed_rad_s(&self, i: f64) -> f64 {
+        ((self.supply_voltage_v - self.resistance_ohm * i.abs())
+            / self.back_emf_constant_v_s_per_rad)
+            .max(0.0)
+    }
+
+    /// Continuous current rating `τ_cont/Kt` (A), if the continuous torque is known.
+    pub fn continuous_current_a(&self) -> Option<f64> {
+        self.continuous_torque_n_m
+            .map(|t| t / self.torque_constant_n_m_per_a)
+    }
 }
 
 impl Gearbox {
@@ -253,7 +357,21 @@ mod tests {
         let d = DcMotor::ege_kucuk_2023();
         assert_eq!(d.inductance_h, 1.21e-4);
         assert_eq!(d.resistance_ohm, p.resistance_ohm);
-        assert_ne!(d.torque_constant_n_m_per_a, d.back_emf_constant_v_s_per_rad);
+        // The default preset conserves energy (Ke = Kt in SI); the printed pair does not.
+        assert_eq!(d.torque_constant_n_m_per_a, d.back_emf_constant_v_s_per_rad);
+        assert_eq!(d.back_emf_mismatch(), 0.0);
+        assert_eq!(p.back_emf_constant_v_s_per_rad, 1.18e-2);
+        assert!((p.back_emf_mismatch() - (11.8 / 29.3 - 1.0)).abs() < 1e-12);
+        let k = DcMotor::ege_kucuk_2023_printed_kb();
+        assert_eq!(
+            (k.inductance_h, k.back_emf_constant_v_s_per_rad),
+            (1.21e-4, 1.18e-2)
+        );
+        assert_eq!(DcMotor::preset("ege_kucuk_2023_printed_kb").unwrap(), k);
+        // No-load speed 24 V / 29.3e-3 V·s/rad = 819.1 rad/s; with 10 A, (24 − 3.46)/29.3e-3.
+        assert!((d.voltage_limited_speed_rad_s(0.0) - 819.11).abs() < 0.01);
+        assert!((d.voltage_limited_speed_rad_s(-10.0) - 701.02).abs() < 0.01);
+        assert_eq!(d.voltage_limited_speed_rad_s(100.0), 0.0);
         // ERRATA: 0.121 H / 0.346 Ω = 0.35 s; poles sum to −2.86 s⁻¹; 24 V / 0.121 H = 198 A/s.
         assert!((p.electrical_time_constant_s() - 0.3497).abs() < 1e-4);
         assert!((p.closed_loop_pole_sum_per_s() + 2.8595).abs() < 1e-4);
@@ -263,6 +381,60 @@ mod tests {
         assert!(DcMotor::preset("maxon").is_err());
         let g = Gearbox::ege_kucuk_2023();
         assert!((g.reflected_inertia(&d) - 225.0 * 9.66e-6).abs() < 1e-15);
+    }
+
+    #[test]
+    fn catalog_table5_files_give_the_presets() {
+        // The two Table 5 motor files of the catalog, read through their units, are the
+        // presets built from the papers' constants (to round-off of the unit conversions).
+        for (name, preset) in [
+            ("ege_kucuk_2023", DcMotor::ege_kucuk_2023()),
+            ("ege_kucuk_2023_printed", DcMotor::ege_kucuk_2023_printed()),
+        ] {
+            let m =
+                DcMotor::from_catalog(&crate::actuator::catalog::by_name(name).unwrap()).unwrap();
+            let pairs = [
+                (m.rotor_inertia_kg_m2, preset.rotor_inertia_kg_m2),
+                (m.resistance_ohm, preset.resistance_ohm),
+                (m.inductance_h, preset.inductance_h),
+                (
+                    m.torque_constant_n_m_per_a,
+                    preset.torque_constant_n_m_per_a,
+                ),
+                (
+                    m.back_emf_constant_v_s_per_rad,
+                    preset.back_emf_constant_v_s_per_rad,
+                ),
+                (m.supply_voltage_v, preset.supply_voltage_v),
+            ];
+            for (a, b) in pairs {
+                assert!((a - b).abs() <= 1e-12 * b.abs(), "{name}: {a} vs {b}");
+            }
+        }
+        // A maxon datasheet: Ke = 1/Kv = 60/(2π·236) V·s/rad, Kt = 40.4 mN·m/A, 0.573 Ω.
+        let m = DcMotor::from_catalog(
+            &crate::actuator::catalog::by_name("maxon_ec45flat_70w_24v").unwrap(),
+        )
+        .unwrap();
+        assert!(
+            (m.back_emf_constant_v_s_per_rad - 60.0 / (2.0 * std::f64::consts::PI * 236.0)).abs()
+                < 1e-12
+        );
+        assert_eq!(
+            (m.torque_constant_n_m_per_a, m.resistance_ohm),
+            (0.0404, 0.573)
+        );
+        assert!((m.continuous_current_a().unwrap() - 0.134 / 0.0404).abs() < 1e-12);
+        // The Dephy motor has no inductance, inertia or voltage: the error names them.
+        let e = DcMotor::from_catalog(
+            &crate::actuator::catalog::by_name("dephy_actpack41_direct_drive").unwrap(),
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            e.contains("rotor_inertia") && e.contains("terminal_inductance"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -11,8 +11,10 @@
 //!
 //! The catalog holds four maxon motors with full datasheets (EC-4pole 30 200 W at 24 V and
 //! 36 V, EC 45 flat 50 W and 70 W at 24 V), the Dephy ActPack 4.1 motor of the Open-Source Leg
-//! (only Kt, resistance and current limits are printed) and seed 000's outrunner (only its
-//! 0.94 N·m peak torque is known). No equation of the papers is implemented here.
+//! (only Kt, resistance and current limits are printed), seed 000's outrunner (only its
+//! 0.94 N·m peak torque is known) and seed 001's Table 5 motor twice: made consistent
+//! (`ege_kucuk_2023`: La in mH, `Ke = Kt`) and as printed (`ege_kucuk_2023_printed`, which the
+//! `Kt = 1/Kv` check flags: `Kb ≠ Km` breaks energy conservation). No equation of the papers is implemented here.
 
 pub mod check;
 pub mod error;
@@ -29,7 +31,7 @@ pub use spec::{COPPER_TEMPERATURE_COEFFICIENT, DATASHEET_AMBIENT_K, MotorSpec};
 pub use table::{MotorSheet, MotorSummary, catalog_table};
 
 /// The built-in motor files: (name, TOML text). The name is the file stem.
-pub const CATALOG_FILES: [(&str, &str); 6] = [
+pub const CATALOG_FILES: [(&str, &str); 8] = [
     (
         "maxon_ec4pole30_305014",
         include_str!("../../../data/motors/maxon_ec4pole30_305014.toml"),
@@ -53,6 +55,14 @@ pub const CATALOG_FILES: [(&str, &str); 6] = [
     (
         "al_kouzbary_2022_outrunner",
         include_str!("../../../data/motors/al_kouzbary_2022_outrunner.toml"),
+    ),
+    (
+        "ege_kucuk_2023",
+        include_str!("../../../data/motors/ege_kucuk_2023.toml"),
+    ),
+    (
+        "ege_kucuk_2023_printed",
+        include_str!("../../../data/motors/ege_kucuk_2023_printed.toml"),
     ),
 ];
 

@@ -7,6 +7,7 @@
 //! the period's energy sums ([`CoupledRun::close_period`]); then the per-actuator figures
 //! ([`CoupledRun::finish`]).
 
+use super::audit::AuditSums;
 use super::outcome::{ActuatorResult, Divergence, SimOutcome, Trace, diverged_reason};
 use super::reference::prepare;
 use super::settings::{DriveSpec, Feedforward, Grid, Mode, SimSettings};
@@ -150,7 +151,7 @@ struct CoupledRun {
     load: [f64; MAX_DOF],
     acc: Vec<EnergyAccumulator>,
     res: Vec<ActuatorResult>,
-    shaft: Vec<f64>,
+    audit: Vec<AuditSums>,
     peak: Vec<f64>,
     tr: Option<Trace>,
 }
@@ -173,7 +174,7 @@ impl CoupledRun {
                     ..ActuatorResult::default()
                 })
                 .collect(),
-            shaft: vec![0.0; n],
+            audit: vec![AuditSums::default(); n],
             peak: vec![f64::NEG_INFINITY; n],
             tr,
         }
@@ -193,6 +194,7 @@ impl CoupledRun {
                 });
             }
             self.res[j].max_tracking_error_rad = self.res[j].max_tracking_error_rad.max(e.abs());
+            self.res[j].itae_rad_s2 += (tk - model.grid.t0) * e.abs() * model.grid.ts;
             let d = &model.drives[j];
             let ff = match settings.feedforward {
                 Feedforward::None => 0.0,
@@ -246,7 +248,6 @@ impl CoupledRun {
         for j in 0..model.n {
             let om = model.drives[j].gearbox.ratio * st.qd[j];
             self.acc[j].point(w, st.i[j], om);
-            self.shaft[j] += w * st.i[j] * om;
             self.peak[j] = self.peak[j].max(self.v[j] * st.i[j]);
             self.res[j].max_current_a = self.res[j].max_current_a.max(st.i[j].abs());
         }
@@ -288,19 +289,30 @@ impl CoupledRun {
         idx: usize,
     ) -> Option<Divergence> {
         let (st, v, n) = (&mut self.st, &self.v, model.n);
-        let mut scratch = [0.0; MAX_DOF];
+        let mut loads = [self.load, [0.0; MAX_DOF], [0.0; MAX_DOF], [0.0; MAX_DOF]];
         let s2 = model.axpy(st, k1, h / 2.0);
-        let Some(k2) = model.deriv(&s2, v, &mut scratch) else {
+        let Some(k2) = model.deriv(&s2, v, &mut loads[1]) else {
             return Some(model.singular(idx + 1));
         };
         let s3 = model.axpy(st, &k2, h / 2.0);
-        let Some(k3) = model.deriv(&s3, v, &mut scratch) else {
+        let Some(k3) = model.deriv(&s3, v, &mut loads[2]) else {
             return Some(model.singular(idx + 1));
         };
         let s4 = model.axpy(st, &k3, h);
-        let Some(k4) = model.deriv(&s4, v, &mut scratch) else {
+        let Some(k4) = model.deriv(&s4, v, &mut loads[3]) else {
             return Some(model.singular(idx + 2));
         };
+        // The audit's RK4 quadrature at the four stage states (limbkit.energy.audit).
+        for (c, (sc, lc)) in [&*st, &s2, &s3, &s4].into_iter().zip(&loads).enumerate() {
+            let w = if c == 0 || c == 3 { 1.0 } else { 2.0 };
+            for j in 0..n {
+                let d = &model.drives[j];
+                let om = d.gearbox.ratio * sc.qd[j];
+                let shaft = d.motor.torque_constant_n_m_per_a * sc.i[j] * om;
+                let gear = (1.0 - d.gearbox.efficiency) * shaft;
+                self.audit[j].stage(w, v[j], sc.i[j], om, lc[j] * sc.qd[j], gear);
+            }
+        }
         for j in 0..n {
             st.i[j] += h / 6.0 * (k1.i[j] + 2.0 * k2.i[j] + 2.0 * k3.i[j] + k4.i[j]);
             st.q[j] += h / 6.0 * (k1.q[j] + 2.0 * k2.q[j] + 2.0 * k3.q[j] + k4.q[j]);
@@ -328,6 +340,7 @@ impl CoupledRun {
     fn finish(
         mut self,
         model: &CoupledModel<'_>,
+        q0: &[f64],
         divergence: Option<Divergence>,
         done: usize,
     ) -> SimOutcome {
@@ -335,6 +348,8 @@ impl CoupledRun {
         for j in 0..model.n {
             let d = &model.drives[j];
             let km = d.motor.torque_constant_n_m_per_a;
+            let om = d.gearbox.ratio * self.st.qd[j];
+            self.res[j].audit = self.audit[j].finish(h, &d.motor, [0.0, self.st.i[j]], [0.0, om]);
             let r = &mut self.res[j];
             r.energy = self.acc[j].finish(h, model.settings.regeneration);
             r.avg_power_w = r.energy.energy_j / grid.duration();
@@ -344,9 +359,13 @@ impl CoupledRun {
                 0.0
             };
             r.max_torque_nm = d.gearbox.ratio * d.gearbox.efficiency * km * r.max_current_a;
-            r.shaft_work_j = km * self.shaft[j] * h;
         }
-        SimOutcome::assemble(
+        let n = model.n;
+        let link = |q: &[f64], qd: &[f64]| model.chain.energy(q, qd).ok().map(|(t, v)| t + v);
+        let change = link(&self.st.q[..n], &self.st.qd[..n])
+            .zip(link(q0, &[0.0; MAX_DOF][..n]))
+            .map(|(b, a)| b - a);
+        let mut out = SimOutcome::assemble(
             Mode::Coupled,
             grid,
             model.settings,
@@ -354,7 +373,9 @@ impl CoupledRun {
             divergence,
             done as f64 * grid.ts,
             self.tr,
-        )
+        );
+        out.link_energy_change_j = change.filter(|e| e.is_finite());
+        out
     }
 }
 
@@ -381,7 +402,8 @@ pub fn simulate_coupled(
         n,
     };
     let mut r = Desired::at(trajectory, grid.t0, n);
-    let mut run = CoupledRun::start(&r.q, pids, trace.then(|| Trace::new(n, grid.steps)));
+    let q0 = r.q.clone();
+    let mut run = CoupledRun::start(&q0, pids, trace.then(|| Trace::new(n, grid.steps)));
     let mut divergence = None;
     let mut done = 0;
     for k in 0..grid.steps {
@@ -405,5 +427,5 @@ pub fn simulate_coupled(
                 .max((r.q[j] - run.st.q[j]).abs());
         }
     }
-    Ok(run.finish(&model, divergence, done))
+    Ok(run.finish(&model, &q0, divergence, done))
 }

@@ -3,8 +3,9 @@
 //! a known disturbance, and the trapezoid energies (seed001.eq25, seed001.eq26). Both the
 //! precomputed model ([`crate::actuator::disturbance`]) and its design search run it.
 
+use super::audit::AuditSums;
 use super::outcome::{ActuatorResult, diverged_reason};
-use super::rk4::Rk4Map;
+use super::rk4::{Rk4Map, motor_rk4_stages};
 use super::settings::{DriveSpec, Feedforward, Grid, SimSettings};
 use crate::actuator::error::ActuatorError;
 use crate::actuator::pid::DiscretePid;
@@ -38,7 +39,7 @@ pub(crate) struct JointTrace<'a> {
 /// The stepped load-disturbance engine for one joint: PID every period, the RK4 map for every
 /// substep, the joint load `load(idx)` (N·m) at stage point `idx` (0..=2Nm). Allocates nothing
 /// unless tracing. With `FULL = false` the diagnostics that the energies do not need (peak
-/// power, largest current and torque, load work) are skipped and reported as 0.
+/// power, largest current and torque, the energy audit) are skipped and reported as 0.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn run_joint<const FULL: bool>(
     joint: usize,
@@ -67,7 +68,8 @@ pub(crate) fn run_joint<const FULL: bool>(
     let (nsub, h) = (grid.substeps, grid.h());
     let mut x = [0.0, 0.0, gb * reference.theta[0]];
     let mut acc = EnergyAccumulator::default();
-    let mut s_load = 0.0;
+    let mut audit = AuditSums::default();
+    let gear_loss = 1.0 / drive.gearbox.efficiency - 1.0;
     let mut r = ActuatorResult {
         joint,
         ..ActuatorResult::default()
@@ -83,6 +85,7 @@ pub(crate) fn run_joint<const FULL: bool>(
             break;
         }
         r.max_tracking_error_rad = r.max_tracking_error_rad.max(e.abs());
+        r.itae_rad_s2 += k as f64 * grid.ts * e.abs() * grid.ts;
         let st = pid.step(e, reference.feedforward[k]);
         let v = st.voltage;
         r.saturated_steps += usize::from(st.saturated);
@@ -100,16 +103,22 @@ pub(crate) fn run_joint<const FULL: bool>(
         let mut xn = x;
         let mut tau0 = load(base);
         // The period's first point (trapezoid weight ½).
-        if FULL {
-            s_load += 0.5 * tau0 * xn[1];
-        }
         acc.point(0.5, xn[0], xn[1]);
         // The period's current range: with v held, its peak power is v·max i or v·min i.
         let (mut i_hi, mut i_lo) = (xn[0], xn[0]);
         for s in 0..nsub {
             let idx = base + 2 * s;
-            let tau1 = load(idx + 2);
-            xn = map.apply_held(xn, &gvv, tau0, load(idx + 1), tau1);
+            let (tauh, tau1) = (load(idx + 1), load(idx + 2));
+            if FULL {
+                // The audit's RK4 quadrature at the substep's four stage states.
+                let st = motor_rk4_stages(m, &drive.gearbox, xn, v, [tau0, tauh, tau1], h);
+                for (c, (xs, ts)) in st.iter().zip([tau0, tauh, tauh, tau1]).enumerate() {
+                    let w = if c == 0 || c == 3 { 1.0 } else { 2.0 };
+                    let p = ts * xs[1] / gb;
+                    audit.stage(w, v, xs[0], xs[1], p, p * gear_loss);
+                }
+            }
+            xn = map.apply_held(xn, &gvv, tau0, tauh, tau1);
             tau0 = tau1;
             let (i, om) = (xn[0], xn[1]);
             if FULL {
@@ -119,15 +128,11 @@ pub(crate) fn run_joint<const FULL: bool>(
             }
             if s + 1 < nsub {
                 acc.interior_point(i, om);
-                if FULL {
-                    s_load += tau0 * om;
-                }
             }
         }
         // The period's last point (weight ½).
         acc.point(0.5, xn[0], xn[1]);
         if FULL {
-            s_load += 0.5 * tau0 * xn[1];
             peak_p = peak_p.max(v * i_hi).max(v * i_lo);
             max_i = max_i.max(i_hi).max(-i_lo);
         }
@@ -160,10 +165,8 @@ pub(crate) fn run_joint<const FULL: bool>(
     r.peak_power_w = if peak_p.is_finite() { peak_p } else { 0.0 };
     r.max_current_a = max_i;
     r.max_torque_nm = geff * km * max_i;
-    // ∫ Km i ω dt uses the same trapezoid sum as the EMF part.
-    r.shaft_work_j = r.energy.emf_j * km / kb;
-    r.load_work_j = Some(s_load * h / geff);
-    r.rotor_kinetic_energy_change_j = Some(0.5 * m.rotor_inertia_kg_m2 * x[1] * x[1]);
+    // Started at rest with no current: the magnetic and kinetic terms start at 0.
+    r.audit = audit.finish(h, m, [0.0, x[0]], [0.0, x[1]]);
     Ok(JointRun {
         result: r,
         divergence,

@@ -41,7 +41,9 @@
 //! mode one RK4 substep of the linear motor ODE is exactly a fixed linear map,
 //! `x' = Φ x + γ_v v + γ_0 τ(t) + γ_½ τ(t + h/2) + γ_1 τ(t + h)` ([`Rk4Map`]), which the engine
 //! applies instead of four derivative evaluations (same result up to round-off).
-//! Energies are trapezoid sums on the substep grid ([`super::power`]).
+//! Energies are trapezoid sums on the substep grid ([`super::power`]); the energy audit
+//! ([`EnergyAudit`], limbkit.energy.audit) integrates every term of the balance on its own by
+//! the RK4 quadrature of the stage states.
 //!
 //! ## Outcomes
 //! A run ends [`SimStatus::Ok`], [`SimStatus::PoorTracking`] (the largest tracking error
@@ -59,10 +61,12 @@
 //! * `settings.rs`: [`DriveSpec`], [`Mode`], [`Feedforward`], [`SimSettings`], [`Grid`];
 //! * `rk4.rs`: the motor ODE's RK4 substep and [`Rk4Map`], [`loop_spectral_radius`];
 //! * `outcome.rs`: [`SimOutcome`], [`SimStatus`], [`Divergence`], [`ActuatorResult`], [`Trace`];
+//! * `audit.rs`: [`EnergyAudit`], each energy term on its own;
 //! * `joint.rs`: the stepped single-joint load-disturbance engine the precomputed model runs;
 //! * `reference.rs`: [`simulate_reference`];
 //! * `coupled.rs`: [`simulate_coupled`].
 
+mod audit;
 mod coupled;
 mod joint;
 mod outcome;
@@ -70,6 +74,7 @@ mod reference;
 mod rk4;
 mod settings;
 
+pub use audit::EnergyAudit;
 pub use coupled::simulate_coupled;
 pub(crate) use joint::{JointReference, JointRun, JointTrace, feedforward_ld, run_joint};
 pub use outcome::{ActuatorResult, Divergence, SimOutcome, SimStatus, Trace};

@@ -6,6 +6,7 @@
 
 use serde::Serialize;
 
+use super::audit::EnergyAudit;
 use super::settings::{Grid, Mode, SimSettings};
 use crate::actuator::power::EnergyParts;
 
@@ -65,12 +66,12 @@ pub struct ActuatorResult {
     pub max_tracking_error_rad: f64,
     /// Control periods whose PID output hit the voltage limit.
     pub saturated_steps: usize,
-    /// Electromagnetic work on the motor shaft, `∫ Km i ω_m dt` (J).
-    pub shaft_work_j: f64,
-    /// Load-disturbance mode: work delivered to the load, `∫ τ_load ω_m / (gb η) dt` (J).
-    pub load_work_j: Option<f64>,
-    /// Load-disturbance mode: change of the rotor's kinetic energy `½ Jm (ω_T² − ω_0²)` (J).
-    pub rotor_kinetic_energy_change_j: Option<f64>,
+    /// Integral of time-weighted absolute error, `ITAE = Σ_k (t_k − t_0) |e_k| Ts` over the
+    /// control instants (rad·s²; limbkit.tune.objective).
+    pub itae_rad_s2: f64,
+    /// Every term of the energy balance integrated on its own ([`EnergyAudit`],
+    /// limbkit.energy.audit).
+    pub audit: EnergyAudit,
 }
 
 /// Time series at the control instants (for plots): `[joint][k]`.
@@ -138,6 +139,11 @@ pub struct SimOutcome {
     pub total_energy_j: Option<f64>,
     /// Total average power (W); `None` if diverged.
     pub total_avg_power_w: Option<f64>,
+    /// Coupled mode: change of the links' kinetic plus potential energy over the simulated
+    /// span, from the chain's state at both ends (J); the sum of the actuators' load work
+    /// must equal it. `None` in the load-disturbance mode (the links follow the desired
+    /// trajectory there, not the motors).
+    pub link_energy_change_j: Option<f64>,
     /// Time series, if asked for.
     #[serde(skip)]
     pub trace: Option<Trace>,
@@ -179,6 +185,7 @@ impl SimOutcome {
             actuators,
             total_energy_j: total,
             total_avg_power_w: total.map(|e| e / duration),
+            link_energy_change_j: None,
             trace,
         }
     }

@@ -2,9 +2,10 @@
 //! chain's RNEA at every stage time; seed001.fig5 to seed001.fig7, energies by seed001.eq25 to
 //! seed001.eq27), and what it shares with the coupled mode ([`prepare`]).
 
+use super::audit::AuditSums;
 use super::joint::feedforward_ld;
 use super::outcome::{ActuatorResult, Divergence, SimOutcome, diverged_reason};
-use super::rk4::motor_rk4;
+use super::rk4::{motor_rk4, motor_rk4_stages};
 use super::settings::{DriveSpec, Feedforward, Grid, Mode, SimSettings, check_drives};
 use crate::actuator::error::{ActuatorError, param};
 use crate::actuator::pid::DiscretePid;
@@ -80,8 +81,7 @@ pub fn simulate_reference(
             ..ActuatorResult::default()
         })
         .collect();
-    let mut shaft = vec![0.0; n];
-    let mut loadw = vec![0.0; n];
+    let mut audit = vec![AuditSums::default(); n];
     let mut peak = vec![f64::NEG_INFINITY; n];
     let (mut t0l, mut thl, mut t1l) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let (mut qr, mut qdr, mut qddr) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
@@ -121,16 +121,24 @@ pub fn simulate_reference(
                 let (d, xj) = (&drives[j], x[j]);
                 let w = if s == 0 { 0.5 } else { 1.0 };
                 acc[j].point(w, xj[0], xj[1]);
-                shaft[j] += w * xj[0] * xj[1];
-                loadw[j] += w * t0l[j] * xj[1];
                 peak[j] = peak[j].max(v[j] * xj[0]);
                 res[j].max_current_a = res[j].max_current_a.max(xj[0].abs());
-                x[j] = motor_rk4(&d.motor, &d.gearbox, xj, v[j], [t0l[j], thl[j], t1l[j]], h);
+                let taus = [t0l[j], thl[j], t1l[j]];
+                let stages = motor_rk4_stages(&d.motor, &d.gearbox, xj, v[j], taus, h);
+                let (gb, eta) = (d.gearbox.ratio, d.gearbox.efficiency);
+                for (c, (xs, ts)) in stages
+                    .iter()
+                    .zip([taus[0], taus[1], taus[1], taus[2]])
+                    .enumerate()
+                {
+                    let p = ts * xs[1] / gb;
+                    let w = if c == 0 || c == 3 { 1.0 } else { 2.0 };
+                    audit[j].stage(w, v[j], xs[0], xs[1], p, p * (1.0 / eta - 1.0));
+                }
+                x[j] = motor_rk4(&d.motor, &d.gearbox, xj, v[j], taus, h);
                 if s + 1 == grid.substeps {
                     let xj = x[j];
                     acc[j].point(0.5, xj[0], xj[1]);
-                    shaft[j] += 0.5 * xj[0] * xj[1];
-                    loadw[j] += 0.5 * t1l[j] * xj[1];
                     peak[j] = peak[j].max(v[j] * xj[0]);
                     res[j].max_current_a = res[j].max_current_a.max(xj[0].abs());
                     acc[j].end_period(
@@ -158,10 +166,7 @@ pub fn simulate_reference(
         res[j].avg_power_w = res[j].energy.energy_j / grid.duration();
         res[j].peak_power_w = if peak[j].is_finite() { peak[j] } else { 0.0 };
         res[j].max_torque_nm = geff * km * res[j].max_current_a;
-        res[j].shaft_work_j = km * shaft[j] * h;
-        res[j].load_work_j = Some(loadw[j] * h / geff);
-        res[j].rotor_kinetic_energy_change_j =
-            Some(0.5 * d.motor.rotor_inertia_kg_m2 * x[j][1] * x[j][1]);
+        res[j].audit = audit[j].finish(h, &d.motor, [0.0, x[j][0]], [0.0, x[j][1]]);
     }
     Ok(SimOutcome::assemble(
         Mode::LoadDisturbance,

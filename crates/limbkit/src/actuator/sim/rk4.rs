@@ -58,6 +58,27 @@ pub(crate) fn motor_rk4(
     out
 }
 
+/// The four stage states of one RK4 substep of the motor ODE: `x`, `x + h/2 k1`,
+/// `x + h/2 k2`, `x + h k3` (for the quadrature of the energy audit).
+#[inline(always)]
+pub(crate) fn motor_rk4_stages(
+    m: &DcMotor,
+    g: &Gearbox,
+    x: [f64; 3],
+    v: f64,
+    tau: [f64; 3],
+    h: f64,
+) -> [[f64; 3]; 4] {
+    let add =
+        |a: [f64; 3], b: [f64; 3], s: f64| [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]];
+    let k1 = motor_rhs(m, g, x, v, tau[0]);
+    let x2 = add(x, k1, h / 2.0);
+    let k2 = motor_rhs(m, g, x2, v, tau[1]);
+    let x3 = add(x, k2, h / 2.0);
+    let k3 = motor_rhs(m, g, x3, v, tau[1]);
+    [x, x2, x3, add(x, k3, h)]
+}
+
 impl Rk4Map {
     /// The map for `drive`'s motor and gearbox over one substep `h` (s).
     pub fn new(drive: &DriveSpec, h: f64) -> Self {

@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use super::simulation::{ActuatorOut, BatteryOut, DesignOut, LegSimulation};
+use super::simulation::{ActuatorOut, BatteryDesign, BatteryOut, DesignOut, LegSimulation};
 use super::spec::OptimizeSpec;
 use crate::actuator::{
     Battery, DriveSpec, LoadDisturbanceModel, Mode, PidGains, SimOutcome, SimSettings,
@@ -92,6 +92,8 @@ pub struct LegCase {
     pub drives: Vec<DriveSpec>,
     /// `true` when the study gives per-joint gains.
     pub per_joint_gains: bool,
+    /// Coupled mode's own per-joint gains (`[[controller.coupled_joint]]`), if given.
+    pub coupled_gains: Option<Vec<PidGains>>,
     /// Coupled mode's gain factor on the inertia-ratio scaling.
     pub coupled_gain_factor: f64,
     /// Simulation settings.
@@ -108,6 +110,8 @@ pub struct LegCase {
     pub optimize: OptimizeSpec,
     /// The battery.
     pub battery: Battery,
+    /// The battery's one-way efficiency (1).
+    pub battery_efficiency: f64,
     /// Steps per gait cycle.
     pub steps_per_cycle: f64,
 }
@@ -147,17 +151,12 @@ impl LegCase {
         s
     }
 
-    /// The drives of coupled mode for link masses `masses`: the per-joint gains if the study
-    /// gives them, else each joint's gains scaled by
-    /// `coupled_gain_factor × (M_jj(q̄) + gb² Jm)/(gb² Jm)` (at least 1×), `q̄` the middle of
-    /// the trajectory's range of each joint.
+    /// The diagonal of the mass matrix `M_jj(q̄)` of the design with link masses `masses`
+    /// (kg·m²), `q̄` the middle of the trajectory's range of each joint.
     ///
     /// # Errors
     /// [`Error::Chain`] if the mass matrix cannot be evaluated.
-    pub fn coupled_drives(&self, masses: &[f64; 3]) -> Result<Vec<DriveSpec>, Error> {
-        if self.per_joint_gains {
-            return Ok(self.drives.clone());
-        }
+    pub fn middle_mass_matrix(&self, masses: &[f64; 3]) -> Result<Vec<f64>, Error> {
         let scaled = self.chain.with_mass_scale(&self.scale_of(masses))?;
         let s = self.trajectory.sample(self.settings.sample_time_s * 10.0)?;
         let n = self.chain.dof();
@@ -172,13 +171,36 @@ impl LegCase {
             })
             .collect();
         let m = scaled.mass_matrix(&mid)?;
+        Ok((0..n).map(|j| m[(j, j)]).collect())
+    }
+
+    /// The drives of coupled mode for link masses `masses`: the study's
+    /// `[[controller.coupled_joint]]` gains if given (the default study's come from
+    /// `leg tune --mode coupled`), else its per-joint gains if given, else each joint's gains
+    /// scaled by `coupled_gain_factor × (M_jj(q̄) + gb² Jm)/(gb² Jm)` (at least 1×).
+    ///
+    /// # Errors
+    /// [`Error::Chain`] if the mass matrix cannot be evaluated.
+    pub fn coupled_drives(&self, masses: &[f64; 3]) -> Result<Vec<DriveSpec>, Error> {
+        if let Some(g) = &self.coupled_gains {
+            return Ok(self
+                .drives
+                .iter()
+                .zip(g)
+                .map(|(d, g)| DriveSpec { gains: *g, ..*d })
+                .collect());
+        }
+        if self.per_joint_gains {
+            return Ok(self.drives.clone());
+        }
+        let m = self.middle_mass_matrix(masses)?;
         Ok(self
             .drives
             .iter()
             .enumerate()
             .map(|(j, d)| {
                 let jr = d.gearbox.reflected_inertia(&d.motor);
-                let r = (self.coupled_gain_factor * (m[(j, j)] + jr) / jr).max(1.0);
+                let r = (self.coupled_gain_factor * (m[j] + jr) / jr).max(1.0);
                 DriveSpec {
                     gains: d.gains.scaled(r),
                     ..*d
@@ -231,6 +253,43 @@ impl LegCase {
         Ok(self.simulation_out(design, masses, outcome, gains))
     }
 
+    /// Battery life of a completed simulation with and without regeneration, with the
+    /// battery's efficiency ([`BatteryDesign`]); `None` if it diverged.
+    pub fn battery_design(&self, outcome: &SimOutcome) -> Option<BatteryDesign> {
+        outcome.total_energy_j?;
+        let drawn: f64 = outcome
+            .actuators
+            .iter()
+            .map(|a| a.energy.signed_energy_j + a.energy.regenerated_j)
+            .sum();
+        let back: f64 = outcome
+            .actuators
+            .iter()
+            .map(|a| a.energy.regenerated_j)
+            .sum();
+        let eta = self.battery_efficiency;
+        let life = |e: f64| {
+            (e > 0.0)
+                .then(|| {
+                    self.battery
+                        .life(
+                            e / outcome.duration_s,
+                            outcome.duration_s,
+                            self.steps_per_cycle,
+                        )
+                        .ok()
+                })
+                .flatten()
+        };
+        Some(BatteryDesign {
+            efficiency: eta,
+            drawn_per_cycle_j: drawn,
+            regenerated_per_cycle_j: back,
+            with_regeneration: life(drawn / eta - eta * back),
+            without_regeneration: life(drawn / eta),
+        })
+    }
+
     /// The result of one simulation `outcome` of `design` (link masses `masses`, kg, run with
     /// `gains` per joint), with the battery life at its average power.
     pub(crate) fn simulation_out(
@@ -251,7 +310,9 @@ impl LegCase {
                 hours: l.runtime_h,
                 steps: l.steps,
             });
+        let battery_design = self.battery_design(&outcome);
         LegSimulation {
+            battery_design,
             design: DesignOut {
                 infill_pct: design.infill_pct,
                 masses_kg: masses,
@@ -262,6 +323,11 @@ impl LegCase {
             total_energy_j: outcome.total_energy_j,
             total_avg_power_w: outcome.total_avg_power_w,
             battery,
+            energy_balance_closes: outcome
+                .actuators
+                .iter()
+                .all(|a| a.audit.closes(super::simulation::BALANCE_TOLERANCE)),
+            link_energy_change_j: outcome.link_energy_change_j,
             outcome,
             pattern: design.pattern.clone(),
             gains,

@@ -41,6 +41,8 @@
 //! * `problem.rs`: the design problem [`LegProblem`] and its [`CONSTRAINTS`];
 //! * `optimization.rs`: [`LegCase::optimize`] and [`LegOptimization`];
 //! * `report.rs`: tables, figures, `report.html`;
+//! * `tune.rs`: [`LegCase::tune`], PID gains for the simulated plant ([`TuneSpec`],
+//!   [`TuneOutcome`]);
 //! * `rows.rs`: the `limbkit reproduce` rows ([`rows()`]).
 
 mod case;
@@ -51,6 +53,7 @@ mod report;
 pub mod rows;
 mod simulation;
 mod spec;
+mod tune;
 
 pub use case::{Design, InfillPair, LegCase};
 pub use optimization::{
@@ -60,7 +63,12 @@ pub use optimization::{
 pub use problem::{CONSTRAINTS, DesignValues, LegProblem};
 pub use rows::rows;
 pub use simulation::{ActuatorOut, BatteryOut, DesignOut, LegSimulation};
+pub use simulation::{BALANCE_TOLERANCE, BatteryDesign};
 pub use spec::{
     ControllerSpec, DEFAULT_STUDY, DesignSpec, Evaluation, GainSpec, GearboxSpec, LegBatterySpec,
     LegStudy, MaterialsSpec, MotorSpec, OptimizeSpec, SimulationSpec, TrajectorySpec, load,
+};
+pub use tune::{
+    GainFigures, RADIUS_LIMIT, SATURATION_LIMIT, SEARCH_DECADES, TUNE_CONSTRAINTS, TuneOutcome,
+    TuneSpec, gains_fragment,
 };

@@ -61,6 +61,7 @@ impl LegStudy {
             motor_label,
             drives,
             per_joint_gains: self.controller.joint.is_some(),
+            coupled_gains: coupled_gains_for(&self.controller, n)?,
             coupled_gain_factor: self.controller.coupled_gain_factor,
             settings,
             mode: self.simulation.mode,
@@ -69,6 +70,7 @@ impl LegStudy {
             design,
             optimize: self.optimize.clone(),
             battery,
+            battery_efficiency: self.battery.efficiency.si(),
             steps_per_cycle: self.battery.steps_per_cycle,
         };
         case.masses_of(&case.design)?;
@@ -200,7 +202,7 @@ fn gait_trajectory(t: &TrajectorySpec) -> Result<(Trajectory, String), Error> {
 /// `[motor]`: the preset (seed001.table5) with the overrides given, checked, and its label
 /// (preset, reading of La, overridden fields).
 fn motor_for(m: &MotorSpec) -> Result<(DcMotor, String), Error> {
-    let mut motor = DcMotor::preset(&m.preset)?;
+    let (mut motor, base) = named_motor(&m.preset)?;
     let mut overrides = Vec::new();
     macro_rules! over {
         ($field:ident, $target:ident, $name:literal) => {
@@ -232,13 +234,8 @@ fn motor_for(m: &MotorSpec) -> Result<(DcMotor, String), Error> {
     }
     motor.validate("motor")?;
     let label = format!(
-        "{}{}{}",
-        m.preset,
-        match m.preset.as_str() {
-            "ege_kucuk_2023" => " (Table 5, La read as 0.121 mH)",
-            "ege_kucuk_2023_printed" => " (Table 5 as printed, La = 0.121 H)",
-            _ => "",
-        },
+        "{}{}",
+        base,
         if overrides.is_empty() {
             String::new()
         } else {
@@ -246,6 +243,44 @@ fn motor_for(m: &MotorSpec) -> Result<(DcMotor, String), Error> {
         }
     );
     Ok((motor, label))
+}
+
+/// A motor by name: a preset of [`crate::actuator::MOTOR_PRESETS`] (seed001.table5), else a
+/// catalog motor ([`crate::actuator::catalog::by_name`], [`DcMotor::from_catalog`]); and its
+/// label for reports.
+///
+/// # Errors
+/// [`Error::Invalid`] for the field `motor.preset` naming neither (listing both);
+/// [`Error::Motor`] for a catalog motor whose datasheet lacks a value the model needs.
+pub(crate) fn named_motor(name: &str) -> Result<(DcMotor, String), Error> {
+    let label = match name {
+        "ege_kucuk_2023" => "ege_kucuk_2023 (Table 5, La read as 0.121 mH, Ke = Kt = 29.3e-3 SI)",
+        "ege_kucuk_2023_printed" => {
+            "ege_kucuk_2023_printed (Table 5 as printed: La = 0.121 H, Kb = 11.8e-3 ≠ Km; energy not conserved)"
+        }
+        "ege_kucuk_2023_printed_kb" => {
+            "ege_kucuk_2023_printed_kb (Table 5, La read as 0.121 mH, printed Kb = 11.8e-3 ≠ Km; energy not conserved)"
+        }
+        _ => "",
+    };
+    if !label.is_empty() {
+        return Ok((DcMotor::preset(name)?, label.to_string()));
+    }
+    match crate::actuator::catalog::by_name(name) {
+        Ok(spec) => {
+            let motor = DcMotor::from_catalog(&spec)?;
+            Ok((motor, format!("{} (catalog: {})", spec.id, spec.name)))
+        }
+        Err(crate::actuator::catalog::MotorError::UnknownMotor { known, .. }) => Err(invalid(
+            "motor.preset",
+            name,
+            &format!(
+                "expected a preset ({}) or a catalog motor ({known})",
+                crate::actuator::MOTOR_PRESETS.join(", ")
+            ),
+        )),
+        Err(e) => Err(e.into()),
+    }
 }
 
 /// `[gearbox]`, checked.
@@ -298,6 +333,25 @@ fn drives_for(
         ));
     }
     Ok(drives)
+}
+
+/// `[[controller.coupled_joint]]`: one valid gain set per joint, if given.
+fn coupled_gains_for(c: &ControllerSpec, n: usize) -> Result<Option<Vec<PidGains>>, Error> {
+    let Some(js) = &c.coupled_joint else {
+        return Ok(None);
+    };
+    if js.len() != n {
+        return Err(invalid(
+            "controller.coupled_joint",
+            js.len(),
+            &format!("give one [[controller.coupled_joint]] per joint ({n})"),
+        ));
+    }
+    let gains: Vec<PidGains> = js.iter().map(|g| PidGains::new(g.kp, g.ki, g.kd)).collect();
+    for (j, g) in gains.iter().enumerate() {
+        g.validate(&format!("controller.coupled_joint[{j}]"))?;
+    }
+    Ok(Some(gains))
 }
 
 /// `[simulation]` with the controller's feed-forward and derivative filter, checked, and
@@ -404,6 +458,14 @@ fn battery_for(b: &LegBatterySpec) -> Result<Battery, Error> {
         b.nominal_voltage.si(),
         b.usable_fraction.si(),
     )?;
+    let eta = b.efficiency.si();
+    if !(eta.is_finite() && eta > 0.0 && eta <= 1.0) {
+        return Err(invalid(
+            "battery.efficiency",
+            b.efficiency,
+            "must be in (0, 100 %]",
+        ));
+    }
     if !(b.steps_per_cycle.is_finite() && b.steps_per_cycle > 0.0) {
         return Err(invalid(
             "battery.steps_per_cycle",

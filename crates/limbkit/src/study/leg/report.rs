@@ -63,6 +63,104 @@ impl LegSimulation {
         t
     }
 
+    /// The energy audit, one row per actuator: every term integrated on its own
+    /// (limbkit.energy.audit) and the three residuals.
+    pub fn energy_table(&self) -> Table {
+        let mut t = Table::new([
+            "joint",
+            "electrical_j",
+            "resistive_j",
+            "magnetic_j",
+            "back_emf_j",
+            "shaft_work_j",
+            "load_work_j",
+            "gearbox_loss_j",
+            "rotor_kinetic_j",
+            "electrical_residual_j",
+            "conversion_residual_j",
+            "mechanical_residual_j",
+        ]);
+        for a in &self.actuators {
+            let e = &a.energy_audit;
+            let mut row = vec![a.joint.to_string()];
+            row.extend(e.terms().iter().map(|v| fmt_num(*v, 9)));
+            row.extend(
+                [
+                    e.electrical_residual_j(),
+                    e.conversion_residual_j(),
+                    e.mechanical_residual_j(),
+                ]
+                .iter()
+                .map(|v| fmt_num(*v, 3)),
+            );
+            t.push(row);
+        }
+        t
+    }
+
+    /// Whether the energy balances close, in one line (the worst residual, and why a motor with
+    /// `Ke ≠ Kt` cannot close the conversion balance).
+    pub fn balance_line(&self) -> String {
+        let worst = self
+            .actuators
+            .iter()
+            .map(|a| a.energy_balance_residual)
+            .fold(0.0, f64::max);
+        let link = self.link_energy_change_j.map_or(String::new(), |e| {
+            let load: f64 = self
+                .actuators
+                .iter()
+                .map(|a| a.energy_audit.load_work_j)
+                .sum();
+            format!(
+                "; Σ load work {} J vs the links' energy change {} J",
+                fmt_num(load, 9),
+                fmt_num(e, 9)
+            )
+        });
+        if self.energy_balance_closes {
+            format!(
+                "energy balance closes: largest residual {} of the largest term{link}",
+                fmt_num(worst, 2)
+            )
+        } else {
+            format!(
+                "energy balance does NOT close: largest residual {} of the largest term (a motor with Ke ≠ Kt, such as Table 5 as printed, makes shaft work it does not pay for){link}",
+                fmt_num(worst, 3)
+            )
+        }
+    }
+
+    /// The design's battery life with the battery's efficiency, with and without
+    /// regeneration, in one line (empty if the run diverged).
+    pub fn battery_line(&self) -> String {
+        let Some(b) = &self.battery_design else {
+            return String::new();
+        };
+        let life = |l: &Option<crate::actuator::BatteryLife>| {
+            l.map_or(
+                "— (the actuators return more than they draw)".to_string(),
+                |l| {
+                    format!(
+                        "{} h, {} strides, {} steps ({} J per cycle)",
+                        fmt_num(l.runtime_h, 4),
+                        l.gait_cycles.floor(),
+                        l.steps.floor(),
+                        fmt_num(l.energy_per_cycle_j, 5)
+                    )
+                },
+            )
+        };
+        format!(
+            "battery per charge at {} % battery efficiency (drawn {} J, returned {} J per cycle): with regeneration {}; without {}",
+            fmt_num(100.0 * b.efficiency, 3),
+            fmt_num(b.drawn_per_cycle_j, 5),
+            fmt_num(b.regenerated_per_cycle_j, 4),
+            life(&b.with_regeneration),
+            life(&b.without_regeneration)
+        )
+    }
+
     /// A one-line summary: design, mode, status, totals, battery.
     pub fn headline(&self) -> String {
         let d = &self.design;
@@ -252,7 +350,8 @@ impl LegSimulation {
         Ok(out)
     }
 
-    /// `summary.json`, `actuators.csv`, `trace.csv`, the figures and `report.html`.
+    /// `summary.json`, `actuators.csv`, `energy_audit.csv`, `trace.csv`, the figures and
+    /// `report.html`.
     ///
     /// # Errors
     /// [`Error::Internal`] if a figure cannot be drawn.
@@ -261,6 +360,7 @@ impl LegSimulation {
         let json = serde_json::to_string_pretty(self).map_err(internal)?;
         set.add("summary.json", json + "\n")?;
         set.add("actuators.csv", self.table().to_csv())?;
+        set.add("energy_audit.csv", self.energy_table().to_csv())?;
         if let Some(t) = self.trace_table() {
             set.add("trace.csv", t.to_csv())?;
         }
@@ -289,6 +389,12 @@ impl LegSimulation {
                 .table(
                     "Energy (J), power (W), current (A), voltage (V), torque (N m), tracking error (rad)",
                     self.table(),
+                )
+                .paragraph(self.battery_line())
+                .paragraph(self.balance_line())
+                .table(
+                    "Energy audit (J): every term integrated on its own; electrical ∫vi = ∫Ri² + ½LΔi² + ∫Keωi, conversion ∫Keωi = ∫Ktiω, mechanical ∫Ktiω = ∫τq̇ + gearbox loss + ½JmΔω²",
+                    self.energy_table(),
                 ),
         )
         .section(sec)

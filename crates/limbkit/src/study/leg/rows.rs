@@ -3,12 +3,21 @@
 //! (seed001.table5, seed001.table6, seed001.table7, seed001.sec7, seed001.fig8, seed001.fig10,
 //! seed001.fig11). The paper's values are `crate::papers::ege_kucuk_2023`'s.
 //!
-//! The paper gives no link lengths, centres of mass or inertias, so every energy, power, torque
-//! and tracking error depends on the model limbkit has to assume (`builtin:prosthesis3`, the
-//! reference set's `prosthesis3_params.json`): those rows are "not reproducible" and show
-//! limbkit's value beside the paper's. The rows that the paper's own data decide (Table 3's
-//! masses against Section 7's, the total mass, the printed inductance) are compared. The
-//! battery arithmetic of Table 7 is in the battery study's rows.
+//! Three kinds of row:
+//! * **compared** where the paper's own data decide the value (Table 3's masses against
+//!   Section 7's, the total mass, the printed inductance's tracking);
+//! * **differs** where the paper's own numbers contradict the printed value: the 60 % optimum
+//!   against Table 6's lighter 30.30 W row, and Fig. 11's 1,800 W and 2,900 W peaks against the
+//!   most a ±24 V supply can drive through Ra at Table 2's speeds
+//!   ([`supply_power_bound_w`], limbkit.peak_power.bound);
+//! * **not reproducible** where the paper lacks the data, each naming what is missing (the
+//!   link lengths, centres of mass and inertias, and the PID gains): every energy, power,
+//!   torque and tracking error depends on the model limbkit has to assume
+//!   (`builtin:prosthesis3`), so those rows show limbkit's value beside the paper's.
+//!
+//! Rows with no paper value (how often the PSO repeats found the optimum) are not here: they
+//! are in the study's own report (`leg optimize`). The battery arithmetic of Table 7 is in the
+//! battery study's rows.
 
 use super::case::{Design, LegCase};
 use super::optimization::LegOptimization;
@@ -21,9 +30,12 @@ use crate::progress::NoProgress;
 use crate::report::fmt_num;
 use crate::study::StudySource;
 use crate::study::error::Error;
-use crate::study::row::{Row, StudyRows, Tolerance};
+use crate::study::row::{Row, Status, StudyRows, Tolerance};
 
-const NO_GEOMETRY: &str = "the paper gives no link lengths, centres of mass or inertias; limbkit uses builtin:prosthesis3 (tests/refs/prosthesis3_params.json)";
+const NO_GEOMETRY: &str = "missing from the paper: the link lengths, centres of mass and inertias; limbkit uses builtin:prosthesis3 (tests/refs/prosthesis3_params.json)";
+
+/// The geometry the paper does not give, for notes that name more missing data.
+const NO_GEOMETRY_SHORT: &str = "the link lengths, centres of mass and inertias";
 
 fn internal(e: Error) -> Error {
     Error::Internal(format!("built-in leg study: {e}"))
@@ -141,27 +153,64 @@ fn table6_rows(opt: &LegOptimization) -> Result<Vec<Row>, Error> {
     Ok(rows)
 }
 
-/// The optimum: infills, the power of the paper's design `p60`, and how often the PSO found
-/// the exhaustive optimum (seed001.sec7).
+/// A row whose printed value the paper's own data contradict: `paper` is the printed value,
+/// `limbkit` the value the paper's data (or limbkit from them) give, `criterion` what the two
+/// should satisfy.
+fn differs(
+    id: &str,
+    quantity: &str,
+    paper: f64,
+    limbkit: f64,
+    unit: &str,
+    criterion: &str,
+    note: &str,
+) -> Row {
+    Row {
+        id: id.to_string(),
+        quantity: quantity.to_string(),
+        paper: Some(paper),
+        limbkit: Some(limbkit),
+        unit: unit.to_string(),
+        status: Status::Differs,
+        tolerance: criterion.to_string(),
+        note: note.to_string(),
+    }
+}
+
+/// The optimum: the infills against the paper's own Table 6 (its minimum-mass row draws less
+/// than its optimum), and the power of the paper's design `p60` (seed001.sec7, seed001.table6).
 fn optimum_rows(opt: &LegOptimization, p60: &LegSimulation) -> Vec<Row> {
     let best = &opt.exhaustive.best;
+    let table6_min = paper::TABLE6_MINIMUM_POWER[3];
     let opt_note = format!(
-        "energy rises with every link mass, so the lightest feasible design wins; limbkit's is {}/{} %: {} ERRATA.md: the paper shows no constraint that excludes designs lighter than 60 %",
+        "the paper's own Table 6 contradicts its optimum: the minimum-mass design draws {table6_min} W, {} W less than the 60 % design's {} W, and energy rises with every link mass, so an optimum at 60 % needs a constraint that excludes the lighter designs, which the paper does not show (ERRATA.md); in the paper's own two-variable space limbkit's optimum is the lightest feasible design, {}/{} % ({})",
+        fmt_num(paper::OPTIMIZED_POWER - table6_min, 3),
+        paper::OPTIMIZED_POWER,
         best.infill_pct[0],
         best.infill_pct[1],
         opt.binding_note()
     );
     let mut rows = Vec::new();
     for (k, name) in [(0, "link 1"), (1, "links 2-3")] {
-        rows.push(Row::not_reproducible(
+        rows.push(differs(
             &format!("seed001.sec7.optimum.infill_{}", ["link1", "links23"][k]),
             &format!("optimal {name} infill (grid)"),
-            Some(paper::OPTIMUM_INFILL_PCT),
-            Some(best.infill_pct[k]),
+            paper::OPTIMUM_INFILL_PCT,
+            best.infill_pct[k],
             "%",
+            "the optimum draws the least power of the feasible designs",
             &opt_note,
         ));
     }
+    rows.push(differs(
+        "seed001.table6.optimized_vs_minimum.total",
+        "Table 6: total power of the optimum against the paper's own minimum-mass row",
+        paper::OPTIMIZED_POWER,
+        table6_min,
+        "W",
+        "optimum ≤ every feasible row",
+        "both values are the paper's (Table 6): its optimum draws more than its minimum-mass design, so it is not the energy optimum unless a constraint the paper does not show excludes that design (ERRATA.md)",
+    ));
     rows.push(Row::not_reproducible(
         "seed001.sec7.optimum.power_at_60",
         "average power of the paper's optimum design (60 %/60 % grid)",
@@ -169,19 +218,8 @@ fn optimum_rows(opt: &LegOptimization, p60: &LegSimulation) -> Vec<Row> {
         p60.total_avg_power_w,
         "W",
         &format!(
-            "{NO_GEOMETRY}; the paper's minimum-mass row (30.30 W) is below its own optimum (ERRATA.md)"
+            "missing from the paper: {NO_GEOMETRY_SHORT} and the PID gains; limbkit's value is its model's (Ke = Kt, La = 0.121 mH)"
         ),
-    ));
-    rows.push(Row::not_reproducible(
-        "seed001.sec7.pso.found_true_optimum",
-        &format!(
-            "PSO repeats (10 particles, 60 generations) that found the exhaustive optimum, of {}",
-            opt.pso.repeats.len()
-        ),
-        None,
-        Some(opt.pso.found_true_optimum as f64),
-        "repeats",
-        "the paper repeats its PSO ten times but does not say how often the repeats agreed",
     ));
     rows
 }
@@ -203,7 +241,7 @@ fn table7_rows(opt: &LegOptimization) -> Vec<Row> {
             Some(paper::TABLE7_OPTIMIZED_BATTERY_LIFE_H),
             Some(t7.battery_life_h),
             "h",
-            "the power is limbkit's model's (see Table 6 rows); the arithmetic is checked in the seed001.table7 battery rows",
+            "missing from the paper: the link lengths, centres of mass and inertias, and the PID gains, which set the power; limbkit's power is its model's (see the Table 6 rows), and the arithmetic is checked in the seed001.table7 battery rows",
         ),
         Row::not_reproducible(
             "seed001.table7.limbkit_optimum.steps",
@@ -211,7 +249,7 @@ fn table7_rows(opt: &LegOptimization) -> Vec<Row> {
             Some(paper::TABLE7_OPTIMIZED_STEPS),
             Some(t7.steps),
             "steps",
-            "as the battery-life row",
+            "missing from the paper: as the battery-life row (geometry and gains set the power)",
         ),
     ]
 }
@@ -238,7 +276,7 @@ fn section7_rows(case: &LegCase, p60: &LegSimulation, m60: &[f64; 3]) -> Result<
             Some(p60.actuators[j].max_tracking_error_rad),
             "rad",
             &format!(
-                "{NO_GEOMETRY}; limbkit's default preset tracks every joint within the paper's ~5e-3 rad level"
+                "missing from the paper: {NO_GEOMETRY_SHORT} and the PID gains; limbkit's default preset (Ke = Kt, La = 0.121 mH) tracks every joint within the paper's ~5e-3 rad level"
             ),
         ));
     }
@@ -255,31 +293,46 @@ fn section7_rows(case: &LegCase, p60: &LegSimulation, m60: &[f64; 3]) -> Result<
             NO_GEOMETRY,
         ));
     }
-    let d = &case.drives[0];
-    for (j, paper) in paper_motor::PEAK_POWER.iter().enumerate() {
-        rows.push(Row::not_reproducible(
+    rows.extend(peak_power_rows(p60));
+    Ok(rows)
+}
+
+/// The largest power a ±Va supply can drive into a Table 5 motor at joint speed `qd` (W):
+/// `Va (Va + K gb |q̇|)/Ra`, the current `(Va + K gb |q̇|)/Ra` when the back-EMF aids the supply
+/// (the motor back-driven at that speed), with `K` the larger of Table 5's `Km` and `Kb` (the
+/// most generous bound; limbkit.peak_power.bound).
+pub fn supply_power_bound_w(qd: f64) -> f64 {
+    let k = paper_motor::TORQUE_CONSTANT.max(paper_motor::BACK_EMF_CONSTANT);
+    let va = paper_motor::SUPPLY_VOLTAGE;
+    va * (va + k * paper_motor::GEAR_RATIO * qd.abs()) / paper_motor::RESISTANCE
+}
+
+/// Fig. 11's peak powers against what ±24 V and Ra allow at Table 2's joint speeds
+/// (seed001.fig11): both printed values are above the bound, from the paper's own data.
+fn peak_power_rows(p60: &LegSimulation) -> Vec<Row> {
+    let mut rows = Vec::new();
+    for (j, printed) in paper_motor::PEAK_POWER.iter().enumerate() {
+        let qd = crate::papers::ege_kucuk_2023::chain::TABLE2_VELOCITY_MAX[j];
+        let bound = supply_power_bound_w(qd);
+        rows.push(differs(
             &format!("seed001.sec7.peak_power.actuator{}", j + 1),
             &format!(
-                "peak electrical power of actuator {} over the cycle (Fig. 11)",
+                "peak electrical power of actuator {} (Fig. 11) against the most a ±24 V supply can drive through Ra = 0.346 Ω at Table 2's {qd} rad/s",
                 j + 1
             ),
-            Some(*paper),
-            Some(p60.actuators[j].peak_power_w),
+            *printed,
+            bound,
             "W",
+            "peak ≤ Va (Va + K gb q̇max)/Ra",
             &format!(
-                "{NO_GEOMETRY}; {} W at {} V needs {} A, {}× the {} A stall current V/Ra",
-                paper,
-                d.motor.supply_voltage_v,
-                fmt_num(paper / d.motor.supply_voltage_v, 3),
-                fmt_num(
-                    paper / d.motor.supply_voltage_v / d.motor.stall_current_a(),
-                    2
-                ),
-                fmt_num(d.motor.stall_current_a(), 3)
+                "from the paper's own data (Table 5: Va = 24 V, Ra = 0.346 Ω, gb = 15, K = max(Km, Kb) = 29.3e-3; Table 2: q̇max = {qd} rad/s): V²/Ra = {} W at stall, {} W with the back-EMF aiding at full speed; {printed} W is beyond both. limbkit's simulated peak at 60 %/60 % is {} W",
+                fmt_num(paper_motor::SUPPLY_VOLTAGE.powi(2) / paper_motor::RESISTANCE, 4),
+                fmt_num(bound, 4),
+                fmt_num(p60.actuators[j].peak_power_w, 3)
             ),
         ));
     }
-    Ok(rows)
+    rows
 }
 
 /// Table 5 as printed: the tracking claim with La = 0.121 H at the paper's design (masses
@@ -321,7 +374,6 @@ fn printed_motor_row(case: &LegCase, m60: &[f64; 3]) -> Result<Row, Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::study::row::Status;
 
     #[test]
     fn leg_rows_have_the_expected_statuses() {
@@ -343,9 +395,45 @@ mod tests {
         );
         assert_eq!(
             rows.iter()
-                .filter(|r| r.id.starts_with("seed001.table6."))
+                .filter(|r| r.id.starts_with("seed001.table6.") && r.id.matches('.').count() == 3)
                 .count(),
-            12
+            13
+        );
+        // The paper's own numbers contradict these (item 5 of issue 14).
+        for id in [
+            "seed001.sec7.optimum.infill_link1",
+            "seed001.sec7.optimum.infill_links23",
+            "seed001.table6.optimized_vs_minimum.total",
+            "seed001.sec7.peak_power.actuator1",
+            "seed001.sec7.peak_power.actuator2",
+        ] {
+            assert_eq!(get(id).status, Status::Differs, "{id}");
+        }
+        // 24 V × (24 V + 29.3e-3 × 15 × 2.85 V) / 0.346 Ω = 1751.6 W by hand, below 2900 W;
+        // joint 1 at 1.65 rad/s: 1715.0 W, below 1800 W.
+        let p2 = get("seed001.sec7.peak_power.actuator2").limbkit.unwrap();
+        assert!((p2 - 24.0 * (24.0 + 0.0293 * 15.0 * 2.85) / 0.346).abs() < 1e-9);
+        assert!((get("seed001.sec7.peak_power.actuator1").limbkit.unwrap() - 1715.0).abs() < 0.1);
+        assert_eq!(
+            get("seed001.table6.optimized_vs_minimum.total").limbkit,
+            Some(30.30)
+        );
+        // Every row has a paper value; every not-reproducible row names what is missing.
+        for r in &rows {
+            assert!(r.paper.is_some(), "{}", r.id);
+            if r.status == Status::NotReproducible {
+                assert!(
+                    r.note.contains("missing from the paper"),
+                    "{}: {}",
+                    r.id,
+                    r.note
+                );
+            }
+        }
+        assert!(
+            !rows
+                .iter()
+                .any(|r| r.id == "seed001.sec7.pso.found_true_optimum")
         );
         assert!(out.get("report.html").is_some());
         assert!(out.get("paper_optimum/power.png").is_some());

@@ -41,7 +41,9 @@ pub struct TrajectorySpec {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MotorSpec {
-    /// `ege_kucuk_2023` (La = 0.121 mH) or `ege_kucuk_2023_printed` (La = 0.121 H).
+    /// A preset, `ege_kucuk_2023` (Table 5, La = 0.121 mH, `Ke = Kt`),
+    /// `ege_kucuk_2023_printed` (Table 5 as printed) or `ege_kucuk_2023_printed_kb` (La in mH,
+    /// printed `Kb`), or the name of a catalog motor (`maxon_ec45flat_70w_24v`, …).
     pub preset: String,
     /// Rotor inertia (kg·m²).
     #[serde(default)]
@@ -118,6 +120,10 @@ pub struct ControllerSpec {
     /// Per-joint gains (both modes), one per joint.
     #[serde(default)]
     pub joint: Option<Vec<GainSpec>>,
+    /// Per-joint gains of the coupled mode only, one per joint (what `leg tune --mode coupled`
+    /// writes); they take precedence over `joint` and the scaling in that mode.
+    #[serde(default)]
+    pub coupled_joint: Option<Vec<GainSpec>>,
 }
 
 fn half() -> f64 {
@@ -271,6 +277,14 @@ pub struct LegBatterySpec {
     pub usable_fraction: Ratio,
     /// Steps per gait cycle.
     pub steps_per_cycle: f64,
+    /// The battery's one-way (discharge and charge) efficiency (default 95 %); used by the
+    /// design's battery life with and without regeneration, not by the Table 7 arithmetic.
+    #[serde(default = "battery_efficiency")]
+    pub efficiency: Ratio,
+}
+
+fn battery_efficiency() -> Ratio {
+    Ratio::from_si(0.95)
 }
 
 /// A leg study file.
