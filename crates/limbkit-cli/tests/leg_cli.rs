@@ -49,9 +49,22 @@ fn simulate_json_and_table() {
             "actuators",
             "total_energy_j",
             "total_avg_power_w",
-            "battery"
+            "battery",
+            "battery_design",
+            "energy_balance_closes",
+            "link_energy_change_j"
         ])
     );
+    assert_eq!(v["energy_balance_closes"], true);
+    // With Ke = Kt (the default preset) the back-EMF energy is the shaft work.
+    for a in v["actuators"].as_array().unwrap() {
+        let e = &a["energy_audit"];
+        let (emf, shaft) = (
+            e["back_emf_j"].as_f64().unwrap(),
+            e["shaft_work_j"].as_f64().unwrap(),
+        );
+        assert!((emf - shaft).abs() <= 1e-6 * e["electrical_j"].as_f64().unwrap().abs());
+    }
     assert_eq!(v["design"]["infill_pct"], serde_json::json!([60.0, 60.0]));
     assert_eq!(v["status"], "ok");
     assert_eq!(v["actuators"].as_array().unwrap().len(), 3);
@@ -63,11 +76,15 @@ fn simulate_json_and_table() {
         "70,70",
         "--mode",
         "load-disturbance",
+        "--motor",
+        "ege_kucuk_2023_printed_kb",
         "--format",
         "json",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v = parse_json(&o);
+    // The reference used Table 5's printed Kb (La in mH): its balance does not close.
+    assert_eq!(v["energy_balance_closes"], false);
     assert_eq!(
         v["design"]["masses_kg"],
         serde_json::json!([3.028, 1.287, 1.287])
@@ -123,6 +140,70 @@ fn printed_motor_and_coupled_mode() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(parse_json(&o)["mode"], "coupled");
     assert_eq!(parse_json(&o)["status"], "ok");
+    // A catalog motor runs; an unknown name exits 2 listing presets and catalog.
+    let o = limbkit(&[
+        "leg",
+        "simulate",
+        "--motor",
+        "maxon_ec45flat_70w_24v",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stdout(&o).contains("NaN"));
+    let o = limbkit(&["leg", "simulate", "--motor", "nosuch_motor"]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("motor.preset")
+            && e.contains("maxon_ec45flat_70w_24v")
+            && e.contains("ege_kucuk_2023_printed_kb"),
+        "{e}"
+    );
+    // A motor whose datasheet lacks the model's values exits 2 naming them.
+    let o = limbkit(&["leg", "simulate", "--motor", "dephy_actpack41_direct_drive"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("rotor_inertia"), "{}", stderr(&o));
+}
+
+#[test]
+fn tune_prints_a_study_fragment_and_rejects_bad_numbers() {
+    let o = limbkit(&[
+        "leg",
+        "tune",
+        "--mode",
+        "load-disturbance",
+        "--particles",
+        "4",
+        "--generations",
+        "1",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = parse_json(&o);
+    assert!(
+        v["fragment"]
+            .as_str()
+            .unwrap()
+            .contains("[[controller.joint]]")
+    );
+    assert_eq!(v["tuned"]["gains"].as_array().unwrap().len(), 3);
+    assert!(
+        v["tuned"]["spectral_radius"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|r| r.as_f64().unwrap() <= 0.98)
+    );
+    for args in [
+        &["leg", "tune", "--particles", "1"][..],
+        &["leg", "tune", "--energy-weight", "-1"][..],
+        &["leg", "tune", "--mode", "hybrid"][..],
+    ] {
+        let o = limbkit(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+    }
 }
 
 #[test]
