@@ -3,6 +3,24 @@
 //!
 //! Exit codes: 0 success, 2 bad input (usage, file, parse, unit, validation), 1 internal failure.
 
+/// `print!` on stdout that never panics: a write error (a full disk, a closed pipe) is kept by
+/// `cli::common::write_stdout` and reported when the command ends.
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::cli::common::write_stdout(format_args!($($arg)*))
+    };
+}
+
+/// `println!` on stdout that never panics (see `out!`).
+macro_rules! outln {
+    () => {
+        $crate::cli::common::write_stdout(format_args!("\n"))
+    };
+    ($($arg:tt)*) => {
+        $crate::cli::common::write_stdout(format_args!("{}\n", format_args!($($arg)*)))
+    };
+}
+
 mod cli;
 mod cmd;
 
@@ -26,7 +44,10 @@ fn main() -> ExitCode {
         std::process::exit(1);
     }));
     let args = cli::Cli::parse();
-    match run(args) {
+    let result = run(args);
+    // A write error on stdout (a full disk) is reported; a closed pipe is the reader's choice.
+    let result = result.and(cli::common::finish_stdout());
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e}");

@@ -43,6 +43,7 @@ pub mod chain;
 pub mod config;
 pub mod error;
 pub mod gait;
+pub mod limits;
 pub mod materials;
 pub mod mechanism;
 pub mod optimize;

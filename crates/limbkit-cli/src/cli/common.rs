@@ -96,9 +96,9 @@ pub(crate) fn study_source(
 ) -> Result<StudySource, CliError> {
     match path {
         None => Ok(StudySource::builtin(study, default)),
-        Some(p) => std::fs::read_to_string(p)
-            .map(|text| StudySource::new(p.display().to_string(), text))
-            .map_err(|e| CliError::Input(format!("cannot read study file {}: {e}", p.display()))),
+        Some(p) => {
+            read_text(p, "study file").map(|text| StudySource::new(p.display().to_string(), text))
+        }
     }
 }
 
@@ -107,6 +107,9 @@ impl OutputArgs {
     pub(crate) fn precheck(&self) -> Result<(), CliError> {
         if let Some(dir) = &self.out {
             output::check_dir(dir, self.force)?;
+            if self.force {
+                refuse_inputs_inside(dir)?;
+            }
         }
         Ok(())
     }
@@ -114,6 +117,9 @@ impl OutputArgs {
     /// Writes `set` into `--out DIR` (if given) and says so on stderr in table mode.
     pub(crate) fn write(&self, set: &OutputSet) -> Result<(), CliError> {
         if let Some(dir) = &self.out {
+            if self.force {
+                refuse_inputs_inside(dir)?;
+            }
             output::write_dir(dir, set, self.force)?;
             if self.format == Format::Table {
                 eprintln!("wrote {} files to {}", set.len(), dir.display());
@@ -126,9 +132,45 @@ impl OutputArgs {
     pub(crate) fn print_json<T: serde::Serialize>(&self, value: &T) -> Result<(), CliError> {
         let s =
             serde_json::to_string_pretty(value).map_err(|e| CliError::Internal(e.to_string()))?;
-        println!("{s}");
+        outln!("{s}");
         Ok(())
     }
+}
+
+/// The first error writing stdout; once set, later writes are skipped.
+static STDOUT_ERROR: std::sync::Mutex<Option<std::io::Error>> = std::sync::Mutex::new(None);
+
+/// Writes `args` on stdout (the `out!`/`outln!` macros); a failure is kept for
+/// [`finish_stdout`] instead of panicking, and later writes are skipped.
+pub(crate) fn write_stdout(args: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    let Ok(mut failed) = STDOUT_ERROR.lock() else {
+        return;
+    };
+    if failed.is_some() {
+        return;
+    }
+    if let Err(e) = std::io::stdout().lock().write_fmt(args) {
+        *failed = Some(e);
+    }
+}
+
+/// Flushes stdout and reports the first write error: exit 1 naming it (`No space left on
+/// device`), except a closed pipe (`limbkit … | head`), which is the reader's choice.
+pub(crate) fn finish_stdout() -> Result<(), CliError> {
+    use std::io::Write;
+    let flushed = std::io::stdout().lock().flush();
+    let mut failed = STDOUT_ERROR
+        .lock()
+        .map_err(|_| CliError::Internal("stdout state poisoned".into()))?;
+    let e = match (failed.take(), flushed) {
+        (Some(e), _) | (None, Err(e)) => e,
+        (None, Ok(())) => return Ok(()),
+    };
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        return Ok(());
+    }
+    Err(CliError::Internal(format!("cannot write to stdout: {e}")))
 }
 
 /// Prints a library table on stdout, wrapped to the terminal.
@@ -158,7 +200,7 @@ pub(crate) fn print_table(t: &limbkit::report::Table) {
             comfy_table::Width::Fixed(w),
         ));
     }
-    println!("{ct}");
+    outln!("{ct}");
 }
 
 /// A progress bar on stderr, hidden when stderr is not a terminal or with `--quiet`.
@@ -268,8 +310,49 @@ pub(crate) fn relative_to_study(study_path: Option<&Path>, file: &str) -> PathBu
     }
 }
 
+/// The files this run has read, canonicalised: `--force` never removes one of them.
+static INPUTS: std::sync::Mutex<Vec<PathBuf>> = std::sync::Mutex::new(Vec::new());
+
 /// Reads a file the user named (`what` says which: `gait.file`, `--model`), or exits 2 naming it.
+/// At most [`limbkit::limits::MAX_FILE_BYTES`] are read (an endless input such as `/dev/zero`
+/// is refused after that many bytes); the path is remembered so that `--force` cannot remove it.
 pub(crate) fn read_input(path: &Path, what: &str) -> Result<Vec<u8>, CliError> {
-    std::fs::read(path)
-        .map_err(|e| CliError::Input(format!("{what}: cannot read {}: {e}", path.display())))
+    let bytes = limbkit::limits::read_file(path)
+        .map_err(|e| CliError::Input(format!("{what}: cannot read {}: {e}", path.display())))?;
+    if let Ok(p) = std::fs::canonicalize(path)
+        && let Ok(mut inputs) = INPUTS.lock()
+    {
+        inputs.push(p);
+    }
+    Ok(bytes)
+}
+
+/// [`read_input`] for a text file: its bytes must be UTF-8.
+pub(crate) fn read_text(path: &Path, what: &str) -> Result<String, CliError> {
+    String::from_utf8(read_input(path, what)?).map_err(|e| {
+        CliError::Input(format!(
+            "{what}: cannot read {}: not UTF-8 text (byte {})",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
+
+/// Refuses `--force` on `dir` when a file this run read lies inside it (replacing the
+/// directory would delete the run's own input).
+fn refuse_inputs_inside(dir: &Path) -> Result<(), CliError> {
+    let Ok(dir) = std::fs::canonicalize(dir) else {
+        return Ok(());
+    };
+    let inputs = INPUTS
+        .lock()
+        .map_err(|_| CliError::Internal("input list poisoned".into()))?;
+    if let Some(p) = inputs.iter().find(|p| p.starts_with(&dir)) {
+        return Err(CliError::Input(format!(
+            "--force: the output directory {} holds {}, an input of this run; --force would delete it: choose another --out",
+            dir.display(),
+            p.display()
+        )));
+    }
+    Ok(())
 }

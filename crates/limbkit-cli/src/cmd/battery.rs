@@ -6,7 +6,7 @@ use crate::cli::common::{CliError, Format, StudyCommandArgs, print_table, study_
 
 pub(crate) fn run(args: &StudyCommandArgs) -> Result<(), CliError> {
     if args.print_default {
-        print!("{}", battery::DEFAULT_STUDY);
+        out!("{}", battery::DEFAULT_STUDY);
         return Ok(());
     }
     let src = study_source(args.study.as_deref(), "battery", battery::DEFAULT_STUDY)?;
@@ -18,7 +18,7 @@ pub(crate) fn run(args: &StudyCommandArgs) -> Result<(), CliError> {
     match args.output.format {
         Format::Json => args.output.print_json(&out)?,
         Format::Table => {
-            println!(
+            outln!(
                 "battery: {} Ah at {} V, {} Wh usable; gait cycle {} s, {} steps per cycle",
                 out.battery.capacity_ah,
                 out.battery.nominal_voltage_v,

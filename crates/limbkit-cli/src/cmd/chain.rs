@@ -8,7 +8,7 @@ use limbkit::chain::{Chain, ChainError, JointQuantity, JointState, ModelSource};
 use limbkit::study::chain::{self as study, IkMethod, StatesOutcome, TitledTables};
 use limbkit::units::Dimension;
 
-use crate::cli::common::{CliError, Format, flag_name, print_table};
+use crate::cli::common::{CliError, Format, flag_name, print_table, read_text};
 
 /// Arguments of `limbkit chain`.
 #[derive(Debug, Args)]
@@ -129,8 +129,7 @@ fn input(msg: String) -> CliError {
 }
 
 fn read(path: &Path, what: &str) -> Result<String, CliError> {
-    std::fs::read_to_string(path)
-        .map_err(|e| input(format!("cannot read {what} {}: {e}", path.display())))
+    read_text(path, what)
 }
 
 fn load_model(args: &ModelArgs) -> Result<Chain, CliError> {
@@ -190,7 +189,7 @@ fn states(chain: &Chain, a: &StateArgs) -> Result<Vec<JointState>, CliError> {
 fn print_json<T: serde::Serialize>(outcome: &T) -> Result<(), CliError> {
     let doc = serde_json::to_value(outcome).map_err(|e| CliError::Internal(e.to_string()))?;
     let s = serde_json::to_string_pretty(&doc).map_err(|e| CliError::Internal(e.to_string()))?;
-    println!("{s}");
+    outln!("{s}");
     Ok(())
 }
 
@@ -203,13 +202,13 @@ where
     match format {
         Format::Json => print_json(outcome)?,
         Format::Table => {
-            println!("{}", outcome.heading());
+            outln!("{}", outcome.heading());
             for state in outcome.tables() {
                 if let Some(h) = state.heading {
-                    println!("{h}");
+                    outln!("{h}");
                 }
                 for (title, t) in state.tables {
-                    println!("{title}");
+                    outln!("{title}");
                     print_table(&t);
                 }
             }
@@ -239,7 +238,7 @@ pub(crate) fn run(args: &ChainArgs) -> Result<(), CliError> {
         ChainCommand::Compliance(a) => compliance(a),
         ChainCommand::ExportUrdf(a) => {
             let chain = load_model(a)?;
-            print!("{}", chain.to_urdf()?);
+            out!("{}", chain.to_urdf()?);
             Ok(())
         }
         ChainCommand::Show(a) => show(a),
@@ -273,7 +272,7 @@ fn ik(a: &IkArgs) -> Result<(), CliError> {
     match a.format {
         Format::Json => print_json(&out),
         Format::Table => {
-            println!("{}", out.heading());
+            outln!("{}", out.heading());
             print_table(&out.table());
             Ok(())
         }
@@ -285,7 +284,7 @@ fn show(a: &ShowArgs) -> Result<(), CliError> {
         let text = a.model.model.builtin_text().ok_or_else(|| {
             input("--print-model needs a built-in model (--model builtin:NAME)".into())
         })?;
-        print!("{text}");
+        out!("{text}");
         return Ok(());
     }
     let chain = load_model(&a.model)?;
@@ -293,7 +292,7 @@ fn show(a: &ShowArgs) -> Result<(), CliError> {
     match a.format {
         Format::Json => print_json(&out),
         Format::Table => {
-            println!("{}", out.heading());
+            outln!("{}", out.heading());
             print_table(&out.table());
             Ok(())
         }

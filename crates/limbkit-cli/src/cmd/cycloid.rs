@@ -222,7 +222,7 @@ pub(crate) fn run(args: &CycloidArgs) -> Result<(), CliError> {
 
 fn design(args: &DesignArgs) -> Result<(), CliError> {
     if args.print_default {
-        print!("{}", cycloid::DEFAULT_STUDY);
+        out!("{}", cycloid::DEFAULT_STUDY);
         return Ok(());
     }
     if let Some(k) = args.points {
@@ -241,7 +241,7 @@ fn design(args: &DesignArgs) -> Result<(), CliError> {
         Format::Json => args.output.print_json(&out.design_json(args.points))?,
         Format::Table => {
             let v = &out.validation;
-            println!(
+            outln!(
                 "cycloid disc n = {}, D = {} mm, e = {} mm, ε = {} mm: {}",
                 out.disc.lobes,
                 out.disc.pin_circle_diameter_mm,
@@ -254,7 +254,7 @@ fn design(args: &DesignArgs) -> Result<(), CliError> {
                 print_table(&out.findings_table());
             }
             if let Some(note) = &out.load_note {
-                println!("load analysis: {note}");
+                outln!("load analysis: {note}");
             }
         }
     }

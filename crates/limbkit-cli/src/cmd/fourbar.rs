@@ -224,7 +224,7 @@ pub(crate) fn run(args: &FourbarArgs, quiet: bool) -> Result<(), CliError> {
 
 fn synthesize(args: &StudyCommandArgs, quiet: bool) -> Result<(), CliError> {
     if args.print_default {
-        print!("{}", fourbar::DEFAULT_STUDY);
+        out!("{}", fourbar::DEFAULT_STUDY);
         return Ok(());
     }
     let src = study_source(args.study.as_deref(), "fourbar", fourbar::DEFAULT_STUDY)?;
@@ -237,7 +237,7 @@ fn synthesize(args: &StudyCommandArgs, quiet: bool) -> Result<(), CliError> {
     match args.output.format {
         Format::Json => args.output.print_json(&out)?,
         Format::Table => {
-            println!(
+            outln!(
                 "four-bar synthesis: {} runs x {} evaluations, {} feasible; objective best {} deg, median {}, worst {}; {} ms per run",
                 out.runs.len(),
                 out.evaluations_per_run,
@@ -247,8 +247,8 @@ fn synthesize(args: &StudyCommandArgs, quiet: bool) -> Result<(), CliError> {
                 fmt_num(out.worst_deg, 4),
                 fmt_num(out.time_per_run_ms, 3),
             );
-            println!("target: {}", out.target_source);
-            println!("{}", out.conventions);
+            outln!("target: {}", out.target_source);
+            outln!("{}", out.conventions);
             print_table(&out.comparison_table());
             print_table(&out.runs_table());
         }
@@ -318,9 +318,9 @@ fn analyze(a: &AnalyzeArgs) -> Result<(), CliError> {
     match a.output.format {
         Format::Json => a.output.print_json(&out)?,
         Format::Table => {
-            println!("{}", out.summary_text());
+            outln!("{}", out.summary_text());
             print_table(&out.dimension_table());
-            println!(
+            outln!(
                 "poses (loop-closure residual ≤ {} mm):",
                 fmt_num(out.max_loop_residual_mm, 2)
             );

@@ -202,7 +202,7 @@ fn named(f: &Option<(String, Vec<u8>)>) -> Option<NamedBytes<'_>> {
 }
 
 fn print_summary(s: &GaitSummary) {
-    println!(
+    outln!(
         "{}: {} leg, heel strikes by {}, {}",
         s.source,
         s.side,
@@ -214,7 +214,7 @@ fn print_summary(s: &GaitSummary) {
     );
     if s.n_strides > 0 {
         print_table(&s.strides_table());
-        println!(
+        outln!(
             "{} strides: knee RoM {}{} deg, peak swing flexion {}{} deg, stride {}{} s",
             s.n_strides,
             fmt_num(s.knee_rom_mean_deg, 4),
@@ -229,15 +229,17 @@ fn print_summary(s: &GaitSummary) {
         );
     }
     for e in &s.excluded_strides {
-        println!(
+        outln!(
             "excluded stride {:.3}–{:.3} s: {}",
-            e.t_start_s, e.t_end_s, e.reason
+            e.t_start_s,
+            e.t_end_s,
+            e.reason
         );
     }
     let t = &s.design_targets;
     let (lo, hi) = t.knee_rom_interval_rad();
     let m = t.knee_moment_demand();
-    println!(
+    outln!(
         "design targets: knee {}–{} deg over the mean cycle, knee moment {} N m/kg ({})",
         fmt_num(lo.to_degrees(), 4),
         fmt_num(hi.to_degrees(), 4),
@@ -245,6 +247,6 @@ fn print_summary(s: &GaitSummary) {
         m.source.brief()
     );
     for w in &s.warnings {
-        println!("note: {w}");
+        outln!("note: {w}");
     }
 }

@@ -70,7 +70,7 @@ fn gait_bytes(
 
 fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
     if args.print_default {
-        print!("{}", knee::DEFAULT_STUDY);
+        out!("{}", knee::DEFAULT_STUDY);
         return Ok(());
     }
     let src = study_source(args.study.as_deref(), "knee", knee::DEFAULT_STUDY)?;
@@ -108,28 +108,28 @@ fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
     match args.output.format {
         Format::Json => args.output.print_json(&out)?,
         Format::Table => {
-            println!("knee study: {}", src.name);
-            println!("designed knee: {}", out.design.verdict.summary);
-            println!(
+            outln!("knee study: {}", src.name);
+            outln!("designed knee: {}", out.design.verdict.summary);
+            outln!(
                 "the paper's Tables 4–5: {}",
                 out.paper.check.verdict.summary
             );
             print_table(&out.summary_table());
             if !out.belt_options.is_empty() {
-                println!("belt ratios tried:");
+                outln!("belt ratios tried:");
                 print_table(&out.belt_table());
             }
-            println!("designed knee's drive ({}):", out.drive.motor.name);
+            outln!("designed knee's drive ({}):", out.drive.motor.name);
             print_table(&out.drive.envelope_table());
             print_table(&out.drive.energy_table());
             print_table(&out.design_phase_table());
             for r in &out.design.check.reasons {
-                println!("designed knee: {r}");
+                outln!("designed knee: {r}");
             }
-            println!("the paper's design (Tables 4 and 5):");
+            outln!("the paper's design (Tables 4 and 5):");
             print_table(&out.paper_table());
             for f in &out.paper.failures {
-                println!("- {f}");
+                outln!("- {f}");
             }
         }
     }

@@ -11,7 +11,8 @@ use limbkit::optimize::Control;
 use limbkit::study::leg::{self, InfillPair, LegCase, LegStudy};
 
 use crate::cli::common::{
-    Bar, CliError, Format, OutputArgs, cancel_flag, print_table, relative_to_study, study_source,
+    Bar, CliError, Format, OutputArgs, cancel_flag, print_table, read_text, relative_to_study,
+    study_source,
 };
 
 /// Arguments of `limbkit leg`.
@@ -88,12 +89,7 @@ fn prepare(
     let mut files = BTreeMap::new();
     for f in study.files() {
         let p = relative_to_study(path, &f);
-        let text = std::fs::read_to_string(&p).map_err(|e| {
-            CliError::Input(format!(
-                "cannot read {} (named in the study as '{f}'): {e}",
-                p.display()
-            ))
-        })?;
+        let text = read_text(&p, &format!("'{f}' (named in the study)"))?;
         files.insert(f, text);
     }
     let case = study.prepare(&files)?;
@@ -102,7 +98,7 @@ fn prepare(
 
 fn simulate(a: &SimulateArgs) -> Result<(), CliError> {
     if a.print_default {
-        print!("{}", leg::DEFAULT_STUDY);
+        out!("{}", leg::DEFAULT_STUDY);
         return Ok(());
     }
     let (src, _study, case) = prepare(a.study.as_deref(), a.motor.as_deref())?;
@@ -116,9 +112,9 @@ fn simulate(a: &SimulateArgs) -> Result<(), CliError> {
     match a.output.format {
         Format::Json => a.output.print_json(&sim)?,
         Format::Table => {
-            println!("{}", sim.headline());
+            outln!("{}", sim.headline());
             if let Some(d) = &sim.outcome.divergence {
-                println!(
+                outln!(
                     "DIVERGED at t = {:.4} s, joint {}: {}",
                     d.t_s,
                     d.joint + 1,
@@ -133,7 +129,7 @@ fn simulate(a: &SimulateArgs) -> Result<(), CliError> {
 
 fn optimize(a: &LegOptimizeArgs, quiet: bool) -> Result<(), CliError> {
     if a.print_default {
-        print!("{}", leg::DEFAULT_STUDY);
+        out!("{}", leg::DEFAULT_STUDY);
         return Ok(());
     }
     let t0 = std::time::Instant::now();
@@ -156,12 +152,12 @@ fn optimize(a: &LegOptimizeArgs, quiet: bool) -> Result<(), CliError> {
     match a.output.format {
         Format::Json => a.output.print_json(&out)?,
         Format::Table => {
-            println!("{}", out.headline());
-            println!("{}", out.binding_note());
+            outln!("{}", out.headline());
+            outln!("{}", out.binding_note());
             print_table(&out.repeats_table());
-            println!("Table 6 (limbkit's model): average power per actuator");
+            outln!("Table 6 (limbkit's model): average power per actuator");
             print_table(&out.table6());
-            println!("Table 7 (limbkit's model): battery life");
+            outln!("Table 7 (limbkit's model): battery life");
             print_table(&out.table7());
         }
     }

@@ -85,23 +85,23 @@ fn print_sheet(m: &MotorSpec, format: Format) -> Result<(), CliError> {
     if format == Format::Json {
         return print_json(&sheet);
     }
-    println!("{} ({}): {}", m.name, m.id, m.kind);
-    println!("source: {}", m.source);
+    outln!("{} ({}): {}", m.name, m.id, m.kind);
+    outln!("source: {}", m.source);
     print_table(&m.values_table());
     for n in &m.notes {
-        println!("note: {n}");
+        outln!("note: {n}");
     }
-    println!();
-    println!("consistency: {}", sheet.consistency.headline());
+    outln!();
+    outln!("consistency: {}", sheet.consistency.headline());
     print_table(&sheet.consistency.table());
     for n in sheet.consistency.notes() {
-        println!("  {n}");
+        outln!("  {n}");
     }
     Ok(())
 }
 
 fn print_json<T: serde::Serialize>(value: &T) -> Result<(), CliError> {
     let s = serde_json::to_string_pretty(value).map_err(|e| CliError::Internal(e.to_string()))?;
-    println!("{s}");
+    outln!("{s}");
     Ok(())
 }

@@ -143,7 +143,7 @@ fn run_bench(a: &BenchArgs, quiet: bool) -> Result<(), CliError> {
     match a.output.format {
         Format::Json => a.output.print_json(&out)?,
         Format::Table => {
-            println!("{}", out.headline());
+            outln!("{}", out.headline());
             print_table(&out.table());
             print_table(&out.summary_table());
         }

@@ -22,7 +22,7 @@ pub(crate) fn run(args: &ReproduceArgs, quiet: bool) -> Result<(), CliError> {
         Format::Table => {
             print_table(&rep.table());
             let n = |s| rep.rows.iter().filter(|r| r.status == s).count();
-            println!(
+            outln!(
                 "{} rows: {} match, {} differ, {} not reproducible",
                 rep.rows.len(),
                 n(row::Status::Match),

@@ -4,7 +4,9 @@
 //! file system); [`write_dir`] then writes them into a hidden staging directory next to the
 //! target and renames it into place, so a reader never sees a half-written directory and a
 //! failed run leaves nothing behind. An existing non-empty directory is refused unless `force`
-//! is set; with `force` it is replaced as a whole.
+//! is set; with `force` it is replaced as a whole. The final check and rename run under a lock
+//! file beside the target, so two concurrent runs cannot both claim it; a symlinked target is
+//! followed, never replaced.
 
 use std::fs;
 use std::io;
@@ -37,6 +39,14 @@ pub enum OutputError {
     Duplicate {
         /// The offending name.
         name: String,
+    },
+    /// Another limbkit run is writing the same directory right now.
+    #[error("output directory {} is being written by another limbkit run (lock {}); wait for it or choose another directory", path.display(), lock.display())]
+    Busy {
+        /// The directory.
+        path: PathBuf,
+        /// The lock file.
+        lock: PathBuf,
     },
     /// The operating system refused.
     #[error("cannot write {}: {source}", path.display())]
@@ -137,11 +147,12 @@ fn io_err(path: &Path) -> impl FnOnce(io::Error) -> OutputError + '_ {
 }
 
 /// Checks, before any work is done, that `dir` may be written: it does not exist, is an empty
-/// directory, or `force` is set.
+/// directory, or `force` is set. A symlink is followed (a dangling one is refused).
 ///
 /// # Errors
 /// [`OutputError::NotEmpty`] or [`OutputError::NotADirectory`].
 pub fn check_dir(dir: &Path, force: bool) -> Result<(), OutputError> {
+    let dir = &resolve(dir)?;
     match fs::metadata(dir) {
         Err(_) => Ok(()),
         Ok(m) if !m.is_dir() => Err(OutputError::NotADirectory {
@@ -160,15 +171,88 @@ pub fn check_dir(dir: &Path, force: bool) -> Result<(), OutputError> {
     }
 }
 
+/// Takes the lock `.<name>.limbkit-lock` beside the target (created with `create_new`, so of
+/// two runs exactly one holds it); a lock left by a process that no longer runs is taken over.
+/// The lock file is removed when the guard drops.
+struct Lock {
+    path: PathBuf,
+}
+
+impl Lock {
+    fn take(parent: &Path, name: &str, dir: &Path) -> Result<Self, OutputError> {
+        let path = parent.join(format!(".{name}.limbkit-lock"));
+        for _ in 0..2 {
+            match fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&path)
+            {
+                Ok(mut f) => {
+                    use std::io::Write;
+                    let _ = write!(f, "{}", std::process::id());
+                    return Ok(Self { path });
+                }
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists => {
+                    if !Self::stale(&path) {
+                        return Err(OutputError::Busy {
+                            path: dir.to_path_buf(),
+                            lock: path,
+                        });
+                    }
+                    let _ = fs::remove_file(&path);
+                }
+                Err(e) => return Err(io_err(&path)(e)),
+            }
+        }
+        Err(OutputError::Busy {
+            path: dir.to_path_buf(),
+            lock: path,
+        })
+    }
+
+    /// `true` when the lock names a process that is gone (Linux: no `/proc/<pid>`).
+    fn stale(path: &Path) -> bool {
+        let Ok(text) = fs::read_to_string(path) else {
+            return false;
+        };
+        match text.trim().parse::<u32>() {
+            Ok(pid) => {
+                Path::new("/proc/self").exists() && !Path::new(&format!("/proc/{pid}")).exists()
+            }
+            // A lock being written this instant holds no pid yet: not stale.
+            Err(_) => false,
+        }
+    }
+}
+
+impl Drop for Lock {
+    fn drop(&mut self) {
+        let _ = fs::remove_file(&self.path);
+    }
+}
+
+/// The directory a `--out` path names: a symlink is followed to its target (never replaced);
+/// a dangling one is refused.
+fn resolve(dir: &Path) -> Result<PathBuf, OutputError> {
+    match fs::symlink_metadata(dir) {
+        Ok(m) if m.file_type().is_symlink() => fs::canonicalize(dir).map_err(io_err(dir)),
+        _ => Ok(dir.to_path_buf()),
+    }
+}
+
 /// Writes `set` into `dir` atomically: all files appear together or none do.
 ///
 /// The files are written into a staging directory beside `dir` and renamed into place; an
-/// existing `dir` (empty, or any with `force`) is replaced as a whole.
+/// existing `dir` (empty, or any with `force`) is replaced as a whole. The check and the
+/// rename happen under a lock file beside `dir`, so of two runs writing the same `dir` without
+/// `force` exactly one succeeds and the other gets [`OutputError::NotEmpty`] or
+/// [`OutputError::Busy`]. A symlinked `dir` is followed: its target is written, the link kept.
 ///
 /// # Errors
-/// [`OutputError`] if `dir` is refused (see [`check_dir`]) or the OS fails; the staging
-/// directory is removed on failure.
+/// [`OutputError`] if `dir` is refused (see [`check_dir`]), another run holds the lock, or the
+/// OS fails; the staging directory is removed on failure.
 pub fn write_dir(dir: &Path, set: &OutputSet, force: bool) -> Result<(), OutputError> {
+    let dir = &resolve(dir)?;
     check_dir(dir, force)?;
     let name = dir
         .file_name()
@@ -179,7 +263,9 @@ pub fn write_dir(dir: &Path, set: &OutputSet, force: bool) -> Result<(), OutputE
         _ => PathBuf::from("."),
     };
     fs::create_dir_all(&parent).map_err(io_err(&parent))?;
-    let pid = std::process::id();
+    static RUN: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let run = RUN.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let pid = format!("{}-{run}", std::process::id());
     let staging = parent.join(format!(".{name}.limbkit-staging-{pid}"));
     let old = parent.join(format!(".{name}.limbkit-old-{pid}"));
     let _ = fs::remove_dir_all(&staging);
@@ -193,7 +279,10 @@ pub fn write_dir(dir: &Path, set: &OutputSet, force: bool) -> Result<(), OutputE
             }
             fs::write(&path, bytes).map_err(io_err(&path))?;
         }
-        if dir.exists() {
+        let _lock = Lock::take(&parent, &name, dir)?;
+        // Checked again under the lock: another run may have written `dir` meanwhile.
+        check_dir(dir, force)?;
+        if fs::symlink_metadata(dir).is_ok() {
             fs::rename(dir, &old).map_err(io_err(dir))?;
             if let Err(e) = fs::rename(&staging, dir) {
                 let _ = fs::rename(&old, dir);
@@ -257,6 +346,73 @@ mod tests {
             })
             .collect();
         assert!(leftovers.is_empty());
+        fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn concurrent_writers_without_force_one_wins() {
+        for round in 0..20 {
+            let d = tmp(&format!("race{round}"));
+            let wins: Vec<bool> = std::thread::scope(|sc| {
+                let hs: Vec<_> = (0..2)
+                    .map(|k| {
+                        let d = &d;
+                        sc.spawn(move || {
+                            let mut set = OutputSet::new();
+                            set.add("who.txt", format!("{k}")).unwrap();
+                            write_dir(d, &set, false).is_ok()
+                        })
+                    })
+                    .collect();
+                hs.into_iter().map(|h| h.join().unwrap()).collect()
+            });
+            assert_eq!(wins.iter().filter(|w| **w).count(), 1, "round {round}");
+            let who = fs::read_to_string(d.join("who.txt")).unwrap();
+            let winner = wins.iter().position(|w| *w).unwrap();
+            assert_eq!(who, winner.to_string());
+            fs::remove_dir_all(&d).unwrap();
+        }
+    }
+
+    #[test]
+    fn a_symlinked_target_is_followed_not_replaced() {
+        let target = tmp("symtarget");
+        let link = tmp("symlink");
+        fs::create_dir(&target).unwrap();
+        std::os::unix::fs::symlink(&target, &link).unwrap();
+        let mut set = OutputSet::new();
+        set.add("a.txt", "1").unwrap();
+        write_dir(&link, &set, false).unwrap();
+        assert!(
+            fs::symlink_metadata(&link)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
+        assert_eq!(fs::read_to_string(target.join("a.txt")).unwrap(), "1");
+        fs::remove_file(&link).unwrap();
+        fs::remove_dir_all(&target).unwrap();
+    }
+
+    #[test]
+    fn a_held_lock_refuses_and_a_stale_one_is_taken_over() {
+        let d = tmp("lock");
+        let parent = d.parent().unwrap();
+        let name = d.file_name().unwrap().to_string_lossy().into_owned();
+        let lock = parent.join(format!(".{name}.limbkit-lock"));
+        let mut set = OutputSet::new();
+        set.add("a.txt", "1").unwrap();
+        // Held by this (live) process.
+        fs::write(&lock, std::process::id().to_string()).unwrap();
+        assert!(matches!(
+            write_dir(&d, &set, false),
+            Err(OutputError::Busy { .. })
+        ));
+        assert!(!d.exists());
+        // Left by a process that no longer exists (pid above the kernel's maximum).
+        fs::write(&lock, "4294967295").unwrap();
+        write_dir(&d, &set, false).unwrap();
+        assert!(!lock.exists());
         fs::remove_dir_all(&d).unwrap();
     }
 
