@@ -54,8 +54,9 @@ pub const MAX_XML_ELEMENTS: usize = 100_000;
 pub const MAX_URDF_LINKS: usize = 1_000;
 /// Most moving joints of a chain.
 pub const MAX_JOINTS: usize = 12;
-/// Most integration steps of one simulated gait cycle, duration / sample time × substeps.
-pub const MAX_SIM_STEPS: u64 = 20_000_000;
+/// Most integration steps of one simulated gait cycle, duration / sample time × substeps
+/// (about 150 bytes of trace and stage data per step: 300 MB at the limit).
+pub const MAX_SIM_STEPS: u64 = 2_000_000;
 
 /// `n` with thousands separators: `1000000` → `1,000,000`.
 pub fn thousands(n: u64) -> String {
@@ -135,6 +136,48 @@ pub fn evaluations(
         ));
     }
     Ok(())
+}
+
+/// Checks the settings of a user's swarm: `particles` from 2 (a swarm needs someone to
+/// follow) to [`MAX_PARTICLES`], `generations` from 1 to [`MAX_GENERATIONS`], `repeats` from 1
+/// to [`MAX_REPEATS`] (`repeats_field` names them: `pso.repeats`, `--seeds`), and the product
+/// within [`evaluations`]. `prefix` is the path of the settings (`pso.`, `fourbar.pso.`, `--`).
+///
+/// # Errors
+/// [`InvalidInput`] naming the first field out of range.
+pub fn swarm(
+    prefix: &str,
+    particles: usize,
+    generations: usize,
+    repeats_field: &str,
+    repeats: usize,
+) -> Result<(), InvalidInput> {
+    in_range(
+        &format!("{prefix}particles"),
+        particles as u64,
+        2,
+        MAX_PARTICLES as u64,
+        "particles",
+    )?;
+    in_range(
+        &format!("{prefix}generations"),
+        generations as u64,
+        1,
+        MAX_GENERATIONS as u64,
+        "generations",
+    )?;
+    let max_repeats = if repeats_field.ends_with("seeds") {
+        MAX_SEEDS
+    } else {
+        MAX_REPEATS
+    };
+    in_range(repeats_field, repeats as u64, 1, max_repeats as u64, "runs")?;
+    evaluations(
+        prefix.trim_end_matches('.'),
+        particles,
+        generations,
+        repeats,
+    )
 }
 
 /// Why a capped read failed.
@@ -242,6 +285,30 @@ mod tests {
         assert!(evaluations("pso", 1000, 1999, 10).is_ok());
         assert!(evaluations("pso", 1000, 2000, 10).is_err());
         assert!(evaluations("pso", usize::MAX, usize::MAX, usize::MAX).is_err());
+    }
+
+    #[test]
+    fn a_swarm_needs_two_particles_and_one_generation() {
+        assert!(swarm("pso.", 40, 100, "pso.repeats", 10).is_ok());
+        assert_eq!(
+            swarm("pso.", 1, 100, "pso.repeats", 10).unwrap_err().field,
+            "pso.particles"
+        );
+        assert_eq!(
+            swarm("pso.", 2, 0, "pso.repeats", 10).unwrap_err().field,
+            "pso.generations"
+        );
+        assert_eq!(
+            swarm("pso.", 2, 1, "pso.repeats", 0).unwrap_err().field,
+            "pso.repeats"
+        );
+        assert_eq!(
+            swarm("pso.", 2, 1, "pso.repeats", 1001).unwrap_err().field,
+            "pso.repeats"
+        );
+        assert!(swarm("--", 2, 1, "--seeds", 1001).is_ok());
+        let e = swarm("pso.", 100_000, 1_000_000, "pso.repeats", 1000).unwrap_err();
+        assert_eq!(e.field, "pso");
     }
 
     #[test]

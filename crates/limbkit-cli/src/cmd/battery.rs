@@ -13,8 +13,9 @@ pub(crate) fn run(args: &StudyCommandArgs) -> Result<(), CliError> {
     let study = battery::load(&src)?;
     args.output.precheck()?;
     let out = battery::run(&study)?;
-    let files = out.outputs(&src)?;
-    args.output.write(&files)?;
+    if args.output.out.is_some() {
+        args.output.write(&out.outputs(&src)?)?;
+    }
     match args.output.format {
         Format::Json => args.output.print_json(&out)?,
         Format::Table => {

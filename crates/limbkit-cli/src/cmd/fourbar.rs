@@ -281,7 +281,16 @@ fn analyze(a: &AnalyzeArgs) -> Result<(), CliError> {
                 "--sweep: give at least 1 crank angle".into(),
             ));
         }
-        (None, Some(n)) => KneeSweep::uniform_angles(n),
+        (None, Some(n)) => {
+            limbkit::limits::at_most(
+                "--sweep",
+                n as u64,
+                limbkit::limits::MAX_SWEEP_POINTS as u64,
+                "points",
+            )
+            .map_err(|e| CliError::from(limbkit::Error::from(e)))?;
+            KneeSweep::uniform_angles(n)
+        }
         (None, None) => defaults.theta1.clone(),
     };
     let opts = AnalysisOptions {

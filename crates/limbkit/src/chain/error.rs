@@ -43,6 +43,15 @@ pub enum ChainError {
         /// The names that exist.
         known: String,
     },
+    /// A result overflowed or underflowed to a non-finite value: an input is too large or too
+    /// small for it (a joint speed of 1e308 rad/s, a stiffness of 1e-320 N·m/rad).
+    #[error("{result} is not finite: {inputs} too large or too small for it")]
+    NotFinite {
+        /// The result (`tau`, `T_end`, `Cx`).
+        result: String,
+        /// The inputs it is computed from, as the user gives them (`--q, --qd, --qdd`).
+        inputs: String,
+    },
     /// The closed-form IK target cannot be reached by this geometry.
     #[error("target ({x:.6}, {y:.6}, {z:.6}) m is unreachable: {reason}")]
     Unreachable {

@@ -11,7 +11,14 @@ use super::transform::{Transform, rotation_z_to};
 
 /// The largest number of joints a [`Chain`] may have. The dynamics keep their per-joint
 /// workspace on the stack in arrays of this size, so no call allocates.
-pub const MAX_DOF: usize = 12;
+pub const MAX_DOF: usize = crate::limits::MAX_JOINTS;
+/// Largest offset (m) of a joint origin, DH length or centre of mass: far beyond any limb or
+/// robot arm, and small enough that every product of the dynamics stays finite.
+pub const MAX_LENGTH_M: f64 = 1e4;
+/// Largest link mass (kg).
+pub const MAX_MASS_KG: f64 = 1e6;
+/// Largest entry of a link's inertia tensor (kg·m²).
+pub const MAX_INERTIA_KG_M2: f64 = 1e9;
 
 /// What a joint does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -163,10 +170,15 @@ impl Inertial {
             field: what.to_string(),
             reason,
         };
-        if !self.mass.is_finite() || self.mass < 0.0 {
+        if !self.mass.is_finite() || self.mass < 0.0 || self.mass > MAX_MASS_KG {
             return Err(bad(format!(
-                "mass {} kg must be finite and non-negative",
+                "mass {} kg must be finite, non-negative and at most {MAX_MASS_KG} kg",
                 self.mass
+            )));
+        }
+        if self.com.norm() > MAX_LENGTH_M || self.inertia.abs().max() > MAX_INERTIA_KG_M2 {
+            return Err(bad(format!(
+                "centre of mass at most {MAX_LENGTH_M} m from the link frame and inertia at most {MAX_INERTIA_KG_M2} kg m^2"
             )));
         }
         if self.com.iter().any(|v| !v.is_finite()) || self.inertia.iter().any(|v| !v.is_finite()) {
@@ -473,6 +485,15 @@ fn check_transform(t: &Transform, what: &str) -> Result<(), ChainError> {
         .max()
         < 1e-9
         && t.rotation.determinant() > 0.0;
+    if finite && ortho && t.translation.norm() > MAX_LENGTH_M {
+        return Err(ChainError::InvalidModel {
+            field: what.to_string(),
+            reason: format!(
+                "offset of {} m; a serial-chain model's offsets are at most {MAX_LENGTH_M} m",
+                t.translation.norm()
+            ),
+        });
+    }
     if finite && ortho {
         Ok(())
     } else {
@@ -489,9 +510,9 @@ fn check_limits(l: &JointLimits, what: &str) -> Result<(), ChainError> {
         reason,
     };
     if let Some([lo, hi]) = l.position {
-        if !(lo.is_finite() && hi.is_finite() && lo <= hi) {
+        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
             return Err(bad(format!(
-                "position limits [{lo}, {hi}] must be finite with lower <= upper"
+                "position limits [{lo}, {hi}] must be finite with lower < upper (leave them out for an unlimited joint)"
             )));
         }
     }
@@ -540,10 +561,10 @@ impl Chain {
                 ),
             });
         }
-        if gravity.iter().any(|g| !g.is_finite()) {
+        if gravity.iter().any(|g| !(g.is_finite() && g.abs() <= 1e3)) {
             return Err(ChainError::InvalidModel {
                 field: "gravity".into(),
-                reason: "must be finite".into(),
+                reason: "each component must be finite and at most 1000 m/s^2 (Earth: 9.81)".into(),
             });
         }
         check_transform(&tool, "tool")?;

@@ -24,6 +24,67 @@ use super::error::ChainError;
 use super::model::{Chain, Inertial, JointKind, JointLimits, JointSpec};
 use super::transform::Transform;
 
+/// Checks, with a streaming reader and before urdf-rs builds its (recursive) tree, that the
+/// XML nests at most [`crate::limits::MAX_XML_DEPTH`] elements deep and holds at most
+/// [`crate::limits::MAX_XML_ELEMENTS`] elements, [`crate::limits::MAX_URDF_LINKS`] links and
+/// as many joints. Entities are not expanded. Iterative: no input can exhaust the stack.
+fn prescan(text: &str) -> Result<(), ChainError> {
+    use crate::limits::{MAX_URDF_LINKS, MAX_XML_DEPTH, MAX_XML_ELEMENTS};
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(text);
+    let (mut depth, mut elements, mut links, mut joints) = (0usize, 0usize, 0usize, 0usize);
+    loop {
+        let at = reader.buffer_position();
+        // Some(true) for <link>, Some(false) for <joint>.
+        let kind = |n: &[u8]| match n {
+            b"link" => Some(true),
+            b"joint" => Some(false),
+            _ => None,
+        };
+        let opened = match reader.read_event() {
+            Ok(Event::Start(e)) => {
+                depth += 1;
+                Some((depth, kind(e.local_name().as_ref())))
+            }
+            Ok(Event::Empty(e)) => Some((depth + 1, kind(e.local_name().as_ref()))),
+            Ok(Event::End(_)) => {
+                depth = depth.saturating_sub(1);
+                None
+            }
+            Ok(Event::Eof) => break,
+            Ok(_) => None,
+            Err(e) => return Err(urdf_err(format!("XML at byte {at}: {e}"))),
+        };
+        if let Some((d, k)) = opened {
+            elements += 1;
+            // Links and joints are the children of <robot> (depth 2).
+            match (d, k) {
+                (2, Some(true)) => links += 1,
+                (2, Some(false)) => joints += 1,
+                _ => {}
+            }
+        }
+        if depth > MAX_XML_DEPTH {
+            return Err(urdf_err(format!(
+                "elements nest deeper than {MAX_XML_DEPTH} levels (at byte {at}); a URDF nests about 4"
+            )));
+        }
+        if elements > MAX_XML_ELEMENTS {
+            return Err(urdf_err(format!(
+                "more than {} XML elements",
+                crate::limits::thousands(MAX_XML_ELEMENTS as u64)
+            )));
+        }
+        if links.max(joints) > MAX_URDF_LINKS {
+            return Err(urdf_err(format!(
+                "more than {MAX_URDF_LINKS} links or joints; limbkit reads serial chains of at most {} moving joints",
+                crate::limits::MAX_JOINTS
+            )));
+        }
+    }
+    Ok(())
+}
+
 fn urdf_err(reason: impl Into<String>) -> ChainError {
     ChainError::Urdf {
         reason: reason.into(),
@@ -51,10 +112,15 @@ impl Chain {
     /// [`ChainError::Urdf`] for XML that does not parse or a robot that is not a supported
     /// serial chain; [`ChainError::InvalidModel`] for invalid values.
     pub fn from_urdf_str(text: &str, gravity: [f64; 3]) -> Result<Chain, ChainError> {
+        prescan(text)?;
         let robot = urdf_rs::read_from_string(text).map_err(|e| urdf_err(e.to_string()))?;
-        let is_child = |name: &str| robot.joints.iter().any(|j| j.child.link == name);
-        let roots: Vec<&urdf_rs::Link> =
-            robot.links.iter().filter(|l| !is_child(&l.name)).collect();
+        let children: std::collections::HashSet<&str> =
+            robot.joints.iter().map(|j| j.child.link.as_str()).collect();
+        let roots: Vec<&urdf_rs::Link> = robot
+            .links
+            .iter()
+            .filter(|l| !children.contains(l.name.as_str()))
+            .collect();
         let root = match roots.as_slice() {
             [r] => *r,
             [] => return Err(urdf_err("no root link (every link is a joint's child)")),

@@ -113,12 +113,24 @@ impl GaitOptions {
         opts
     }
 
-    /// Checks what can be checked before reading a file: a longest gap that is not negative, a
-    /// subject mass that is positive.
+    /// Checks what can be checked before reading a file: stride points within
+    /// [`crate::limits::MAX_STRIDE_POINTS`], a longest gap that is not negative, a subject mass
+    /// that is positive.
     ///
     /// # Errors
-    /// [`GaitError::Option`] (`max_gap`, `subject_mass`).
+    /// [`GaitError::Option`] (`points`, `max_gap`, `subject_mass`).
     pub fn check(&self) -> Result<(), GaitError> {
+        if let Some(p) = self.points
+            && !(2..=crate::limits::MAX_STRIDE_POINTS).contains(&p)
+        {
+            return Err(GaitError::option(
+                "points",
+                format!(
+                    "{p}: a normalised stride needs 2 to {} points",
+                    crate::limits::thousands(crate::limits::MAX_STRIDE_POINTS as u64)
+                ),
+            ));
+        }
         if let Some(g) = self.max_gap.map(Time::si) {
             if g < 0.0 {
                 return Err(GaitError::option("max_gap", format!("{g} s is negative")));

@@ -126,7 +126,35 @@ pub fn load(src: &StudySource) -> Result<BatteryStudy, Error> {
         )
         .into());
     }
+    crate::limits::at_most(
+        "load",
+        study.loads.len() as u64,
+        crate::limits::MAX_LOADS as u64,
+        "[[load]] entries",
+    )?;
     Ok(study)
+}
+
+/// Refuses a result that overflowed (a subnormal power or cycle time), naming the input.
+fn finite_life(life: &crate::actuator::battery::BatteryLife, k: usize) -> Result<(), Error> {
+    let field = if !life.usable_energy_j.is_finite() {
+        "battery.capacity".to_string()
+    } else if !(life.runtime_s.is_finite() && life.runtime_h.is_finite()) {
+        format!("load[{k}].average_power")
+    } else if !(life.gait_cycles.is_finite()
+        && life.steps.is_finite()
+        && life.energy_per_cycle_j.is_finite())
+    {
+        "gait.cycle_time".to_string()
+    } else {
+        return Ok(());
+    };
+    Err(InvalidInput::new(
+        field,
+        "",
+        "the battery life computed from it is not finite (a value too small or too large)",
+    )
+    .into())
 }
 
 /// Evaluates every load of `study`.
@@ -153,6 +181,7 @@ pub fn run(study: &BatteryStudy) -> Result<BatteryOutcome, Error> {
                 }
                 e
             })?;
+        finite_life(&life, k)?;
         loads.push(LoadResult {
             name: l.name.clone(),
             source: l.source.clone(),

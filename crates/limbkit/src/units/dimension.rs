@@ -276,10 +276,9 @@ impl Dimension {
     /// Conversion factor of `unit` (any accepted spelling) to SI, or `None` if `unit` is not a
     /// unit of this dimension.
     pub fn factor_of(self, unit: &str) -> Option<f64> {
-        let key = compact(unit);
         self.units()
             .iter()
-            .find(|(spelling, _)| compact(spelling) == key)
+            .find(|(spelling, _)| same_unit(unit, spelling))
             .map(|&(_, f)| f)
     }
 
@@ -324,13 +323,45 @@ pub(super) fn compact(unit: &str) -> String {
         .replace('³', "^3")
 }
 
+/// `unit` with its product separators (spaces, `·`, `⋅`, `*`) as single spaces, none around
+/// `/` and `^`, `μ` as `µ` and `²`/`³` as `^2`/`^3`: `"N · m"` → `"N m"`.
+fn separated(unit: &str) -> String {
+    let mut out = String::with_capacity(unit.len());
+    let mut gap = false;
+    for c in unit.trim().chars() {
+        if c.is_whitespace() || matches!(c, '·' | '⋅' | '*') {
+            gap = true;
+            continue;
+        }
+        if gap && !matches!(c, '/' | '^') && !out.ends_with(['/', '^']) && !out.is_empty() {
+            out.push(' ');
+        }
+        gap = false;
+        out.push(match c {
+            'μ' => 'µ',
+            c => c,
+        });
+    }
+    out.replace('²', "^2").replace('³', "^3")
+}
+
+/// `true` when `unit` as typed is the spelling `spelling`: separators must stand where the
+/// spelling has them (`"N m"`, `"N·m"`), or nowhere (`"Nm"`); `"m m"` is not `"mm"`.
+fn same_unit(unit: &str, spelling: &str) -> bool {
+    let typed = separated(unit);
+    if typed.contains(' ') {
+        typed == separated(spelling)
+    } else {
+        compact(unit) == compact(spelling)
+    }
+}
+
 /// The dimension that `unit` belongs to, if any (each spelling belongs to exactly one).
 pub fn dimension_of(unit: &str) -> Option<(Dimension, f64)> {
-    let key = compact(unit);
     Dimension::ALL.iter().find_map(|&d| {
         d.units()
             .iter()
-            .find(|(s, _)| *s != "1" && compact(s) == key)
+            .find(|(s, _)| *s != "1" && same_unit(unit, s))
             .map(|&(_, f)| (d, f))
     })
 }

@@ -40,6 +40,22 @@ pub use quantity::{
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn separators_inside_a_unit_are_refused() {
+        // "m m" is not "mm": a space is a product separator, allowed only where the spelling
+        // has one ("N m", "N·m") or, for a compact spelling, nowhere ("Nm").
+        assert!(parse_quantity("30 m m", Dimension::Length).is_err());
+        assert_eq!(parse_quantity("30 mm", Dimension::Length).unwrap(), 0.03);
+        assert_eq!(parse_quantity("2 N m", Dimension::Torque).unwrap(), 2.0);
+        assert_eq!(parse_quantity("2 N·m", Dimension::Torque).unwrap(), 2.0);
+        assert_eq!(parse_quantity("2 Nm", Dimension::Torque).unwrap(), 2.0);
+        assert_eq!(
+            parse_quantity("2 N  m / rad", Dimension::RotationalStiffness).unwrap(),
+            2.0
+        );
+        assert!(parse_quantity("2 N m m", Dimension::Torque).is_err());
+    }
     use serde::Deserialize;
     use std::f64::consts::PI;
 

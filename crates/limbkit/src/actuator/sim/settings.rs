@@ -197,11 +197,11 @@ impl SimSettings {
             ));
         }
         if let Some(tf) = self.derivative_filter_s {
-            if !(tf.is_finite() && tf >= 0.0) {
+            if !(tf.is_finite() && tf > 0.0) {
                 return Err(param(
                     "controller.derivative_filter",
                     tf,
-                    "must be a non-negative time",
+                    "must be a positive time (leave it out for an unfiltered derivative)",
                 ));
             }
         }
@@ -248,6 +248,19 @@ impl Grid {
                 "simulation.sample_time",
                 settings.sample_time_s,
                 &format!("the cycle of {span} s must be a whole number (1 to 1e7) of sample times"),
+            ));
+        }
+        let steps = (n as u64).saturating_mul(settings.substeps as u64);
+        if steps > crate::limits::MAX_SIM_STEPS {
+            return Err(param(
+                "simulation.sample_time",
+                settings.sample_time_s,
+                &format!(
+                    "{span} s / sample_time × {} substeps = {} integration steps; at most {} (limits::MAX_SIM_STEPS): give a longer sample_time or fewer substeps",
+                    settings.substeps,
+                    crate::limits::thousands(steps),
+                    crate::limits::thousands(crate::limits::MAX_SIM_STEPS)
+                ),
             ));
         }
         Ok(Self {

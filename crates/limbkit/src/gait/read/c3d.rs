@@ -237,6 +237,38 @@ impl Header {
             ));
         }
         let dstart = (data_block - 1) * 512;
+        let param_blocks = usize::from(bytes[pstart + 2]);
+        if param_blocks == 0 || pstart + param_blocks * 512 > dstart {
+            return Err(err(
+                "parameter section",
+                format!(
+                    "parameter block count {param_blocks} (byte 3 of block {pblock}): it must be at least 1 and end before the data section at block {data_block}"
+                ),
+            ));
+        }
+        if bytes.len() < pstart + param_blocks * 512 {
+            return Err(err(
+                "parameter section",
+                format!(
+                    "{param_blocks} parameter blocks from byte {pstart} run past the end of the file ({} bytes; truncated?)",
+                    bytes.len()
+                ),
+            ));
+        }
+        let rate = b.f32(20).unwrap_or(f32::NAN);
+        if !(rate.is_finite() && rate > 0.0) {
+            return Err(err(
+                "header",
+                format!("frame rate (words 11-12) {rate} Hz: it must be finite and positive"),
+            ));
+        }
+        let first_frame = usize::from(h(4));
+        if first_frame == 0 {
+            return Err(err(
+                "header",
+                "first frame (word 4) is 0; C3D frames count from 1".to_string(),
+            ));
+        }
         if bytes.len() < dstart {
             return Err(err(
                 "data section",
@@ -252,10 +284,10 @@ impl Header {
             dstart,
             points: usize::from(h(2)),
             analog_per_frame: usize::from(h(3)),
-            first_frame: usize::from(h(4)),
+            first_frame,
             last_frame: usize::from(h(5)),
             scale: b.f32(12).unwrap_or(1.0),
-            rate: b.f32(20).unwrap_or(0.0),
+            rate,
         })
     }
 }
@@ -278,7 +310,19 @@ impl Layout {
     fn of(h: &Header, b: &Bytes<'_>, find: &Find<'_>, err: &Err<'_>) -> Result<Self, GaitError> {
         let int = |g: &str, n: &str| find(g, n).and_then(|q| q.ints(b).first().copied());
         let float = |g: &str, n: &str| find(g, n).and_then(|q| q.floats(b).first().copied());
-        let n_points = int("POINT", "USED").map_or(h.points, |v| v.max(0) as usize);
+        let n_points = match int("POINT", "USED") {
+            Some(v) if v < 0 || v as usize != h.points => {
+                return Err(err(
+                    "header",
+                    format!(
+                        "point count (word 2) {} differs from POINT:USED {v}",
+                        h.points
+                    ),
+                ));
+            }
+            Some(v) => v as usize,
+            None => h.points,
+        };
         let scale = float("POINT", "SCALE").unwrap_or(f64::from(h.scale));
         let is_float = scale < 0.0;
         let scale = scale.abs();
@@ -300,12 +344,22 @@ impl Layout {
                 "no points and no analog channels".to_string(),
             ));
         }
-        let header_frames = if h.last_frame >= h.first_frame && h.first_frame > 0 {
-            h.last_frame - h.first_frame + 1
-        } else {
-            0
-        };
         let param_frames = int("POINT", "FRAMES").map(|v| (v as u16) as usize);
+        // The header's last frame is a 16-bit word: a longer trial wraps it, and then
+        // POINT:FRAMES gives the count.
+        let header_frames = if h.last_frame >= h.first_frame {
+            h.last_frame - h.first_frame + 1
+        } else if param_frames.is_some_and(|f| f + h.first_frame > usize::from(u16::MAX)) {
+            0
+        } else {
+            return Err(err(
+                "header",
+                format!(
+                    "last frame (word 5) {} is before the first frame (word 4) {}",
+                    h.last_frame, h.first_frame
+                ),
+            ));
+        };
         let n_frames = match param_frames {
             Some(f) if f > header_frames => f,
             _ => header_frames,

@@ -28,7 +28,7 @@ pub fn read(bytes: &[u8], name: &str, opts: &ReadOptions) -> Result<Recording, G
     let mut in_degrees = false;
     let mut n_rows: Option<usize> = None;
     let mut found_end = false;
-    for (_, l) in lines.by_ref() {
+    for (k, l) in lines.by_ref() {
         let l = l.trim();
         if l.eq_ignore_ascii_case("endheader") {
             found_end = true;
@@ -36,7 +36,17 @@ pub fn read(bytes: &[u8], name: &str, opts: &ReadOptions) -> Result<Recording, G
         }
         let lower = l.to_ascii_lowercase();
         if let Some(v) = lower.strip_prefix("indegrees=") {
-            in_degrees = v.trim() == "yes";
+            in_degrees = match v.trim() {
+                "yes" => true,
+                "no" => false,
+                other => {
+                    return Err(perr(
+                        name,
+                        format!("line {}, inDegrees", k + 1),
+                        format!("'{other}' is neither yes nor no (angles in degrees or radians)"),
+                    ));
+                }
+            };
         } else if let Some(v) = lower
             .strip_prefix("nrows=")
             .or_else(|| lower.strip_prefix("datarows"))
@@ -71,6 +81,17 @@ pub fn read(bytes: &[u8], name: &str, opts: &ReadOptions) -> Result<Recording, G
             _ => l.split_whitespace().collect(),
         };
         if label_line.is_none() {
+            if fields.len() > crate::limits::MAX_COLUMNS {
+                return Err(perr(
+                    name,
+                    format!("line {lineno}"),
+                    format!(
+                        "{} column labels; at most {} (limits::MAX_COLUMNS)",
+                        fields.len(),
+                        crate::limits::MAX_COLUMNS
+                    ),
+                ));
+            }
             labels = fields.iter().map(|s| s.to_string()).collect();
             columns = vec![Vec::new(); labels.len()];
             label_line = Some(lineno);

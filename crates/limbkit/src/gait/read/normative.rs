@@ -82,11 +82,54 @@ fn joint_of(name: &str) -> (String, Option<Joint>) {
     (String::new(), None)
 }
 
+/// A joint angle's mean must lie within ±360° and its SD within [0, 360°] (NaN marks a missing
+/// sample); anything else is not a joint angle (a mean of 1e308°, a negative SD).
+fn check_joint_curve(
+    name: &str,
+    mean_label: &str,
+    mean: &[f64],
+    sd_label: Option<&String>,
+    sd: Option<&[f64]>,
+) -> Result<(), GaitError> {
+    let full = std::f64::consts::TAU;
+    if let Some((k, v)) = mean
+        .iter()
+        .enumerate()
+        .find(|(_, v)| v.is_infinite() || v.abs() > full)
+    {
+        return Err(perr(
+            name,
+            format!("column '{mean_label}', row {}", k + 1),
+            format!(
+                "a joint angle of {} deg; a mean joint angle lies within ±360 deg",
+                v.to_degrees()
+            ),
+        ));
+    }
+    if let (Some(label), Some(sd)) = (sd_label, sd)
+        && let Some((k, v)) = sd
+            .iter()
+            .enumerate()
+            .find(|(_, v)| v.is_infinite() || **v < 0.0 || **v > full)
+    {
+        return Err(perr(
+            name,
+            format!("column '{label}', row {}", k + 1),
+            format!(
+                "a standard deviation of {} deg; it lies within 0 to 360 deg",
+                v.to_degrees()
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Builds a normative table from a parsed text table.
 ///
 /// # Errors
-/// [`GaitError::Parse`] if the percentage column is not increasing within 0–100 or there are no
-/// `_mean` columns; [`GaitError::Unit`] for a unit that is not an angle on a joint curve;
+/// [`GaitError::Parse`] if the percentage column has fewer than 2 rows or is not increasing
+/// within 0–100, there are no `_mean` columns, or a joint angle's mean lies outside ±360° or
+/// its SD outside [0, 360°]; [`GaitError::Unit`] for a unit that is not an angle on a joint curve;
 /// [`GaitError::AllNaN`] for an empty curve.
 pub fn from_table(t: Table, name: &str) -> Result<NormativeTable, GaitError> {
     if !looks_normative(&t) {
@@ -100,6 +143,16 @@ pub fn from_table(t: Table, name: &str) -> Result<NormativeTable, GaitError> {
         ));
     }
     let pct = t.columns[0].clone();
+    if pct.len() < 2 {
+        return Err(perr(
+            name,
+            format!("column '{}'", t.labels[0]),
+            format!(
+                "{} row; a normative curve over the gait cycle needs at least 2 rows",
+                pct.len()
+            ),
+        ));
+    }
     let ok = pct
         .iter()
         .all(|p| p.is_finite() && (0.0..=100.0).contains(p))
@@ -141,12 +194,24 @@ pub fn from_table(t: Table, name: &str) -> Result<NormativeTable, GaitError> {
             let (b, u) = split_unit(l);
             b == format!("{cname}_sd") && u == unit
         });
+        let mean: Vec<f64> = t.columns[j].iter().map(|v| v * factor).collect();
+        let sd: Option<Vec<f64>> =
+            sd_col.map(|k| t.columns[k].iter().map(|v| v * factor).collect());
+        if joint.is_some() {
+            check_joint_curve(
+                name,
+                label,
+                &mean,
+                sd_col.map(|k| &t.labels[k]),
+                sd.as_deref(),
+            )?;
+        }
         curves.push(NormativeCurve {
             name: cname.to_string(),
             group,
             joint,
-            mean: t.columns[j].iter().map(|v| v * factor).collect(),
-            sd: sd_col.map(|k| t.columns[k].iter().map(|v| v * factor).collect()),
+            mean,
+            sd,
         });
     }
     if curves.is_empty() {
@@ -188,8 +253,18 @@ mod tests {
         assert!((free.mean[1] - 10f64.to_radians()).abs() < 1e-15);
         assert!((free.sd.as_ref().unwrap()[1] - 2f64.to_radians()).abs() < 1e-15);
         assert!(n.curve("Fast", Joint::Knee).unwrap().sd.is_none());
-        let e = read(b"pct,knee_mean_N\n0,1\n", "n.csv", None).unwrap_err();
+        let e = read(b"pct,knee_mean_N\n0,1\n100,1\n", "n.csv", None).unwrap_err();
         assert!(e.to_string().contains("force"), "{e}");
+        let e = read(b"pct,knee_mean_deg\n0,1\n", "n.csv", None).unwrap_err();
+        assert!(e.to_string().contains("at least 2 rows"), "{e}");
+        let e = read(b"pct,knee_mean_deg\n0,1e308\n100,1\n", "n.csv", None).unwrap_err();
+        assert!(e.to_string().contains("knee_mean_deg"), "{e}");
+        let e = read(
+            b"pct,knee_mean_deg,knee_sd_deg\n0,1,-1\n100,1,1\n",
+            "n.csv",
+            None,
+        );
+        assert!(e.unwrap_err().to_string().contains("knee_sd_deg"));
         let e = read(b"pct,knee_mean_deg\n50,1\n10,2\n", "n.csv", None).unwrap_err();
         assert!(e.to_string().contains("increasing"), "{e}");
     }

@@ -93,6 +93,21 @@ pub(crate) fn perr(
 /// [`GaitError::Parse`] naming the line of the first invalid byte.
 pub fn utf8<'a>(bytes: &'a [u8], name: &str) -> Result<&'a str, GaitError> {
     let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
+    if let Some((k, line)) = bytes
+        .split(|&b| b == b'\n')
+        .enumerate()
+        .find(|(_, l)| l.len() > crate::limits::MAX_LINE_BYTES)
+    {
+        return Err(perr(
+            name,
+            format!("line {}", k + 1),
+            format!(
+                "{} bytes long; at most {} bytes per line (limits::MAX_LINE_BYTES)",
+                crate::limits::thousands(line.len() as u64),
+                crate::limits::thousands(crate::limits::MAX_LINE_BYTES as u64)
+            ),
+        ));
+    }
     std::str::from_utf8(bytes).map_err(|e| {
         let line = bytes[..e.valid_up_to()]
             .iter()
@@ -123,6 +138,22 @@ pub(crate) fn cell(s: &str) -> Result<f64, ()> {
             }
         }
     }
+}
+
+/// Refuses a header of more than [`crate::limits::MAX_COLUMNS`] columns.
+fn check_columns(name: &str, line: usize, n: usize) -> Result<(), GaitError> {
+    if n > crate::limits::MAX_COLUMNS {
+        return Err(perr(
+            name,
+            format!("line {line}"),
+            format!(
+                "{} columns; at most {} (limits::MAX_COLUMNS)",
+                crate::limits::thousands(n as u64),
+                crate::limits::thousands(crate::limits::MAX_COLUMNS as u64)
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// Parses a delimited text table (see the module doc for the layout rules).
@@ -196,9 +227,11 @@ pub fn parse_table(
                         ),
                     ));
                 }
+                check_columns(name, *cl, labels.len())?;
                 header = Some((*cl, labels, d));
                 columns = vec![Vec::new(); fields.len()];
             } else {
+                check_columns(name, lineno, fields.len())?;
                 let labels: Vec<String> = fields.iter().map(|s| s.to_string()).collect();
                 header = Some((lineno, labels, delim));
                 columns = vec![Vec::new(); fields.len()];
@@ -243,6 +276,7 @@ pub fn parse_table(
             "a header but no data rows (truncated file?)",
         ));
     }
+    let mut seen = std::collections::HashSet::with_capacity(labels.len());
     for (j, l) in labels.iter().enumerate() {
         if l.is_empty() {
             return Err(perr(
@@ -251,7 +285,7 @@ pub fn parse_table(
                 format!("column {} has no name", j + 1),
             ));
         }
-        if labels[..j].contains(l) {
+        if !seen.insert(l.as_str()) {
             return Err(perr(
                 name,
                 format!("line {hl}"),

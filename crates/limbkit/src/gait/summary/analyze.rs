@@ -61,10 +61,14 @@ fn run(
     source: &str,
     opts: &AnalysisOptions,
 ) -> Result<GaitSummary, GaitError> {
-    if opts.n_points < 2 {
+    if !(2..=crate::limits::MAX_STRIDE_POINTS).contains(&opts.n_points) {
         return Err(GaitError::option(
             "points",
-            "a normalised stride needs at least 2 points",
+            format!(
+                "{}: a normalised stride needs 2 to {} points",
+                opts.n_points,
+                crate::limits::thousands(crate::limits::MAX_STRIDE_POINTS as u64)
+            ),
         ));
     }
     let Some(&(first_rec, _)) = trials.first() else {

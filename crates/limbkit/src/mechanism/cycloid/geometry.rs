@@ -102,6 +102,11 @@ pub struct DiscSpec {
 /// Most lobes accepted (real cycloid drives have well under 100; the sampled checks use
 /// 400 points per lobe).
 pub const MAX_LOBES: u32 = 500;
+/// Largest pin-circle diameter accepted (m): a disc of 10 m is far beyond any prosthesis and
+/// keeps every sampled check in floating-point range.
+pub const MAX_PIN_CIRCLE_DIAMETER: f64 = 10.0;
+/// Smallest length accepted for D, e and ε (m): 1 µm.
+pub const MIN_LENGTH: f64 = 1e-6;
 /// Default disc thickness (m).
 pub const DEFAULT_THICKNESS: f64 = 6e-3;
 /// Default number of output pins.
@@ -228,9 +233,14 @@ fn check(
         } else {
             "must be a finite number".to_string()
         };
+        let value = if (value * 1e3).is_finite() {
+            format!("{} mm", value * 1e3)
+        } else {
+            format!("{value} m")
+        };
         Err(CycloidError::InvalidParameter {
             parameter,
-            value: format!("{} mm", value * 1e3),
+            value,
             reason,
         })
     }
@@ -243,8 +253,10 @@ impl CycloidDisc {
     /// the bore and the profile root `R − e − ε`.
     ///
     /// # Errors
-    /// [`CycloidError::InvalidParameter`] for lobes < 2, a non-finite length, `D ≤ 0`, `e ≤ 0`,
-    /// `ε ≤ 0` or `ε ≥ R`, thickness ≤ 0, a negative clearance, bore or web, a non-positive
+    /// [`CycloidError::InvalidParameter`] for lobes < 2, a non-finite length, `D` outside
+    /// [1 µm, 10 m], `e` or `ε` below 1 µm or at least `R`, more than
+    /// [`crate::limits::MAX_OUTPUT_PINS`] output pins, output holes that reach past the pin
+    /// circle or cover the centre, thickness ≤ 0, a negative clearance, bore or web, a non-positive
     /// output pin radius or hole circle. Geometric problems of a well-formed design (loops,
     /// undercut, thin webs) are not errors but findings of [`super::validate()`].
     pub fn new(spec: &DiscSpec) -> Result<Self, CycloidError> {
@@ -256,15 +268,28 @@ impl CycloidDisc {
             });
         }
         let d = spec.pin_circle_diameter;
-        check("pin_circle_diameter", d, d > 0.0, "must be positive")?;
+        check(
+            "pin_circle_diameter",
+            d,
+            (MIN_LENGTH..=MAX_PIN_CIRCLE_DIAMETER).contains(&d),
+            "must lie between 0.001 mm and 10 m",
+        )?;
         let r = d / 2.0;
         let e = spec.eccentricity;
-        check("eccentricity", e, e > 0.0, "must be positive")?;
+        check(
+            "eccentricity",
+            e,
+            e >= MIN_LENGTH && e < r,
+            format!(
+                "must be at least 0.001 mm and below the pin-circle radius R = {} mm",
+                r * 1e3
+            ),
+        )?;
         let eps = spec.pin_radius;
         check(
             "pin_radius",
             eps,
-            eps > 0.0 && eps < r,
+            eps >= MIN_LENGTH && eps < r,
             format!(
                 "must be positive and below the pin-circle radius R = {} mm",
                 r * 1e3
@@ -307,6 +332,40 @@ impl CycloidDisc {
             }
             None => 0.5 * (bore_radius + root.max(bore_radius)),
         };
+        if spec.output_pins > crate::limits::MAX_OUTPUT_PINS {
+            return Err(CycloidError::InvalidParameter {
+                parameter: "output_pins",
+                value: spec.output_pins.to_string(),
+                reason: format!("at most {} output pins", crate::limits::MAX_OUTPUT_PINS),
+            });
+        }
+        if spec.output_pins > 0 {
+            // Holes that cannot exist at all (as opposed to thin webs, which are findings):
+            // a hole reaching past the pin circle, or covering the disc centre.
+            let hole_radius = rop + e + c / 2.0;
+            if hole_circle + hole_radius >= r {
+                return Err(CycloidError::InvalidParameter {
+                    parameter: "output_hole_circle_diameter",
+                    value: format!("{} mm", 2.0 * hole_circle * 1e3),
+                    reason: format!(
+                        "output holes of Ø{} mm on it reach past the pin circle R = {} mm: the hole circle plus one hole radius must stay inside the disc",
+                        2.0 * hole_radius * 1e3,
+                        r * 1e3
+                    ),
+                });
+            }
+            if hole_radius >= hole_circle {
+                return Err(CycloidError::InvalidParameter {
+                    parameter: "output_pin_radius",
+                    value: format!("{} mm", rop * 1e3),
+                    reason: format!(
+                        "output holes of Ø{} mm (2 × (pin radius + e) + clearance) cover the disc centre: they must be smaller than the hole circle Ø{} mm",
+                        2.0 * hole_radius * 1e3,
+                        2.0 * hole_circle * 1e3
+                    ),
+                });
+            }
+        }
         Ok(Self {
             lobes: spec.lobes,
             pin_circle_radius: r,

@@ -268,6 +268,22 @@ pub fn analyze(fourbar: &FourBar, opts: &AnalysisOptions) -> Result<Analysis, Fo
             value: t,
         });
     }
+    if let Some(t) = opts.input_torque
+        && t < 0.0
+    {
+        return Err(FourBarError::Setting {
+            field: "input_torque",
+            value: format!("{t} N m"),
+            reason: "give the crank torque's magnitude, >= 0 N m (the knee torque takes the sign of the torque ratio)",
+        });
+    }
+    if opts.theta1.len() > crate::limits::MAX_SWEEP_POINTS {
+        return Err(FourBarError::Setting {
+            field: "theta1",
+            value: format!("{} crank angles", opts.theta1.len()),
+            reason: "at most 1,000,000 crank angles (limits::MAX_SWEEP_POINTS)",
+        });
+    }
     if let Some(&t) = opts.theta1.iter().find(|t| !t.is_finite()) {
         return Err(FourBarError::NotFinite {
             field: "theta1",

@@ -177,11 +177,11 @@ impl KneeLinkage {
     /// # Errors
     /// [`FourBarError::Setting`] outside [0, π/2].
     pub fn with_mu_min(mut self, mu_min: f64) -> Result<Self, FourBarError> {
-        if !(0.0..=PI / 2.0).contains(&mu_min) {
+        if !(0.0..PI / 2.0).contains(&mu_min) {
             return Err(FourBarError::Setting {
                 field: "mu_min",
-                value: format!("{mu_min} rad"),
-                reason: "must lie in [0, 90 deg]",
+                value: format!("{} deg", mu_min.to_degrees()),
+                reason: "must lie in [0, 90) deg (at 90 deg every pose is flagged)",
             });
         }
         self.mu_min = mu_min;

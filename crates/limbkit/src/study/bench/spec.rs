@@ -127,12 +127,10 @@ impl BenchSpec {
     ///
     /// # Errors
     /// [`Error::Invalid`] naming the field (`seeds`, `dim`, `particles`, `generations`,
-    /// `success_target`) for zero particles or seeds, a dimension out of 1..=1000, a swarm above
-    /// 100 000 particles, more than 10 000 000 generations, or a non-finite target.
+    /// `success_target`) for a dimension out of 1..=1000, a swarm outside
+    /// [`crate::limits::swarm`]'s bounds (2 to 100 000 particles, 1 to 1 000 000 generations,
+    /// 1 to 10 000 seeds, at most 20 000 000 evaluations), or a non-finite target.
     pub fn pso(&self) -> Result<Pso, Error> {
-        if self.seeds == 0 {
-            return Err(InvalidInput::new("seeds", 0, "run at least one seed").into());
-        }
         if let BenchTarget::Function { dim, function, .. } = self.target {
             let min = if function == Function::Rosenbrock {
                 2
@@ -147,18 +145,6 @@ impl BenchSpec {
                 )
                 .into());
             }
-        }
-        if let Some(p) = self.particles
-            && !(1..=100_000).contains(&p)
-        {
-            return Err(
-                InvalidInput::new("particles", p, "the swarm needs 1 to 100000 particles").into(),
-            );
-        }
-        if let Some(g) = self.generations
-            && g > 10_000_000
-        {
-            return Err(InvalidInput::new("generations", g, "at most 10000000 generations").into());
         }
         if let Some(t) = self.success_target
             && !t.is_finite()
@@ -191,6 +177,14 @@ impl BenchSpec {
             Some(t) => b.topology(t),
             None => b,
         };
+        let seeds = usize::try_from(self.seeds).unwrap_or(usize::MAX);
+        crate::limits::swarm(
+            "",
+            self.particles.unwrap_or(base.particles()),
+            self.generations.unwrap_or(base.generations()),
+            "seeds",
+            seeds,
+        )?;
         Ok(b.build()?)
     }
 

@@ -203,6 +203,23 @@ fn rows_of(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// [`ChainError::NotFinite`] naming `result` and the `inputs` it comes from, unless every
+/// value is finite.
+fn finite<'a>(
+    result: &str,
+    inputs: &str,
+    values: impl IntoIterator<Item = &'a f64>,
+) -> Result<(), ChainError> {
+    if values.into_iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(ChainError::NotFinite {
+            result: result.to_string(),
+            inputs: inputs.to_string(),
+        })
+    }
+}
+
 fn each<S>(
     chain: &Chain,
     states: &[JointState],
@@ -222,6 +239,13 @@ fn each<S>(
 pub fn fk(chain: &Chain, states: &[JointState]) -> Result<FkOutcome, ChainError> {
     each(chain, states, |s| {
         let frames = chain.frames(&s.q)?;
+        for f in &frames {
+            finite(
+                "T_end",
+                "--q or the model's lengths are",
+                f.to_rows().iter().flatten(),
+            )?;
+        }
         let end = frames[frames.len() - 1];
         Ok(FkState {
             q: s.q.clone(),
@@ -242,6 +266,7 @@ pub fn fk(chain: &Chain, states: &[JointState]) -> Result<FkOutcome, ChainError>
 pub fn jacobian(chain: &Chain, states: &[JointState]) -> Result<JacobianOutcome, ChainError> {
     each(chain, states, |s| {
         let j = chain.jacobian(&s.q)?;
+        finite("J0", "--q or the model's lengths are", j.iter())?;
         let jp = j.rows(0, 3).into_owned();
         Ok(JacobianState {
             q: s.q.clone(),
@@ -257,15 +282,23 @@ pub fn jacobian(chain: &Chain, states: &[JointState]) -> Result<JacobianOutcome,
 /// [`ChainError::DofMismatch`] for a state of the wrong length.
 pub fn dynamics(chain: &Chain, states: &[JointState]) -> Result<DynamicsOutcome, ChainError> {
     each(chain, states, |s| {
+        let inputs = "--q, --qd, --qdd, --gravity or the model's lengths and masses are";
         let tau = chain.inverse_dynamics(&s.q, &s.qd, &s.qdd)?;
+        finite("tau", inputs, tau.iter())?;
+        let m = chain.mass_matrix(&s.q)?;
+        finite("M", inputs, m.iter())?;
+        let g = chain.gravity_torque(&s.q)?;
+        finite("G", inputs, g.iter())?;
+        let cqd = chain.coriolis_torque(&s.q, &s.qd)?;
+        finite("C qd", inputs, cqd.iter())?;
         Ok(DynamicsState {
             q: s.q.clone(),
             qd: s.qd.clone(),
             qdd: s.qdd.clone(),
             tau: tau.as_slice().to_vec(),
-            m: rows_of(&chain.mass_matrix(&s.q)?),
-            g: chain.gravity_torque(&s.q)?.as_slice().to_vec(),
-            cqd: chain.coriolis_torque(&s.q, &s.qd)?.as_slice().to_vec(),
+            m: rows_of(&m),
+            g: g.as_slice().to_vec(),
+            cqd: cqd.as_slice().to_vec(),
         })
     })
 }
@@ -285,9 +318,19 @@ pub fn compliance(
     let mut out = Vec::with_capacity(states.len());
     for s in states {
         let cx = chain.compliance(&s.q, stiffness)?;
+        finite(
+            "Cx",
+            "--stiffness, --q or the model's lengths are",
+            cx.iter(),
+        )?;
         let deflection_m = match force {
             Some(f) => {
                 let d = chain.deflection(&s.q, stiffness, f)?;
+                finite(
+                    "deflection",
+                    "--force, --stiffness, --q or the model's lengths are",
+                    d.iter(),
+                )?;
                 Some([d.x, d.y, d.z])
             }
             None => None,
@@ -391,18 +434,36 @@ pub fn ik(
     method: IkMethod,
     q0: Option<&[f64]>,
 ) -> Result<IkOutcome, ChainError> {
+    if target.iter().any(|v| !v.is_finite()) {
+        return Err(ChainError::NotFinite {
+            result: "the target".into(),
+            inputs: "--target is".into(),
+        });
+    }
     let (ik_solutions, residual_m, iterations) = match method {
         IkMethod::ClosedForm => {
             let g = Geometry::from_chain(chain)?;
             let sols = prosthesis::ik(&g, target, Some(chain))?;
-            let rows = sols
-                .iter()
-                .map(|s| IkSolutionRow {
-                    branch: s.branch.to_string(),
-                    q: s.q.to_vec(),
-                    within_limits: s.within_limits,
-                })
-                .collect();
+            // Each branch is checked by forward kinematics: a solution that does not place
+            // the end-frame origin at the target (round-off at huge targets) is no solution.
+            let mut rows = Vec::with_capacity(sols.len());
+            for s in &sols {
+                if fk_reaches(chain, &s.q, target)? {
+                    rows.push(IkSolutionRow {
+                        branch: s.branch.to_string(),
+                        q: s.q.to_vec(),
+                        within_limits: s.within_limits,
+                    });
+                }
+            }
+            if rows.is_empty() {
+                return Err(ChainError::Unreachable {
+                    x: target[0],
+                    y: target[1],
+                    z: target[2],
+                    reason: "no closed-form branch places the end-frame origin at the target (checked by forward kinematics)".into(),
+                });
+            }
             (rows, None, None)
         }
         IkMethod::DampedLeastSquares => {
@@ -442,6 +503,17 @@ pub fn ik(
         residual_m,
         iterations,
     })
+}
+
+/// Whether the end-frame origin at `q` lies within 1 µm (relative to the target's size, at
+/// least 1 µm) of `target`.
+fn fk_reaches(chain: &Chain, q: &[f64], target: [f64; 3]) -> Result<bool, ChainError> {
+    let frames = chain.frames(q)?;
+    let p = frames[frames.len() - 1].translation;
+    let d =
+        ((p.x - target[0]).powi(2) + (p.y - target[1]).powi(2) + (p.z - target[2]).powi(2)).sqrt();
+    let scale = target.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+    Ok(d.is_finite() && d <= 1e-6 * scale)
 }
 
 /// One joint of a [`ShowOutcome`].

@@ -200,6 +200,20 @@ pub struct DesignJson {
 /// [`Error::Cycloid`] (input) for bad parameters, materials or efficiency values.
 pub fn run(study: &CycloidStudy) -> Result<CycloidOutcome, Error> {
     let disc = CycloidDisc::new(&study.spec())?;
+    if let Some(l) = &study.load {
+        // Checked before the design's validity decides whether the load case runs.
+        l.pin_material.material("pin_material")?;
+        l.disc_material.material("disc_material")?;
+        let t = l.output_torque.si();
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(crate::error::InvalidInput::new(
+                "output_torque",
+                format!("{t} N m"),
+                "give the output torque's magnitude: finite and >= 0 N m",
+            )
+            .into());
+        }
+    }
     let config = study.disc.configuration.unwrap_or(Configuration::RingFixed);
     let v = validate(&disc, default_samples(disc.lobes()));
     let mm = 1e3;

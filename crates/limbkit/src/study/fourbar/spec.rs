@@ -61,14 +61,81 @@ pub struct ObjectiveSpec {
     pub kind: Objective,
 }
 
-/// A design variable's bound: a single value (fixed) or `[lo, hi]`.
-#[derive(Debug, Clone, Copy, Deserialize)]
-#[serde(untagged, bound(deserialize = "Quantity<D>: Deserialize<'de>"))]
+/// A design variable's bound: a single value (fixed) or `[lo, hi]`. Read by hand (not as an
+/// untagged enum) so that a bad bound says what is accepted and why this value is not:
+/// `bounds.r1: a length bound is one value (fixed) or [lo, hi]: …`.
+#[derive(Debug, Clone, Copy)]
 pub enum Bound<D: dim::Dim> {
     /// Fixed at this value.
     Fixed(Quantity<D>),
     /// Free in [lo, hi].
     Range([Quantity<D>; 2]),
+}
+
+impl<'de, D: dim::Dim> Deserialize<'de> for Bound<D> {
+    fn deserialize<De: serde::Deserializer<'de>>(deserializer: De) -> Result<Self, De::Error> {
+        use serde::de::{self, IntoDeserializer, SeqAccess, Visitor};
+        struct V<D>(std::marker::PhantomData<D>);
+        impl<D: dim::Dim> V<D> {
+            fn one<E: de::Error>(q: Result<Quantity<D>, E>, what: &str) -> Result<Quantity<D>, E> {
+                q.map_err(|e| {
+                    E::custom(format!(
+                        "a {} bound is one value (fixed) or [lo, hi]; {what}: {e}",
+                        D::DIMENSION
+                    ))
+                })
+            }
+        }
+        impl<'de, D: dim::Dim> Visitor<'de> for V<D> {
+            type Value = Bound<D>;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                write!(
+                    f,
+                    "one {} (fixed) or [lo, hi], each a number in {} or a string with a unit ({})",
+                    D::DIMENSION,
+                    D::DIMENSION.si_unit(),
+                    D::DIMENSION.accepted()
+                )
+            }
+            fn visit_f64<E: de::Error>(self, v: f64) -> Result<Self::Value, E> {
+                Self::one(Quantity::deserialize(v.into_deserializer()), "the value")
+                    .map(Bound::Fixed)
+            }
+            fn visit_i64<E: de::Error>(self, v: i64) -> Result<Self::Value, E> {
+                Self::one(Quantity::deserialize(v.into_deserializer()), "the value")
+                    .map(Bound::Fixed)
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Self::Value, E> {
+                Self::one(Quantity::deserialize(v.into_deserializer()), "the value")
+                    .map(Bound::Fixed)
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
+                Self::one(Quantity::deserialize(v.into_deserializer()), "the value")
+                    .map(Bound::Fixed)
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Self::Value, A::Error> {
+                let mut items: Vec<Quantity<D>> = Vec::with_capacity(2);
+                loop {
+                    let what = if items.is_empty() { "lo" } else { "hi" };
+                    match seq.next_element::<Quantity<D>>() {
+                        Ok(Some(q)) if items.len() < 2 => items.push(q),
+                        Ok(Some(_)) => {
+                            return Err(de::Error::invalid_length(3, &self));
+                        }
+                        Ok(None) => break,
+                        Err(e) => return Self::one(Err(e), what).map(Bound::Fixed),
+                    }
+                }
+                let n = items.len();
+                let mut it = items.into_iter();
+                match (it.next(), it.next()) {
+                    (Some(lo), Some(hi)) => Ok(Bound::Range([lo, hi])),
+                    _ => Err(de::Error::invalid_length(n, &self)),
+                }
+            }
+        }
+        deserializer.deserialize_any(V(std::marker::PhantomData))
+    }
 }
 
 impl<D: dim::Dim + Copy> Bound<D> {
@@ -218,11 +285,13 @@ pub(crate) fn checked_optimizer(
             .into());
         }
     }
-    if pso.repeats == 0 {
-        return Err(
-            InvalidInput::new(format!("{prefix}pso.repeats"), 0, "give at least one run").into(),
-        );
-    }
+    crate::limits::swarm(
+        &format!("{prefix}pso."),
+        pso.particles,
+        pso.generations,
+        &format!("{prefix}pso.repeats"),
+        pso.repeats,
+    )?;
     Pso::clerc_kennedy()
         .to_builder()
         .particles(pso.particles)

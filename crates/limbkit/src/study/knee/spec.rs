@@ -563,11 +563,11 @@ impl KneeStudy {
                 InvalidInput::new("report.samples", r.samples, "give 10 to 2000 samples").into(),
             );
         }
-        if !(self.belt.ratio.is_finite() && self.belt.ratio != 0.0) {
+        if !(self.belt.ratio.is_finite() && self.belt.ratio > 0.0) {
             return Err(InvalidInput::new(
                 "belt.ratio",
                 self.belt.ratio,
-                "must be finite and not zero",
+                "must be finite and > 0 (an open timing belt keeps the sense of rotation)",
             )
             .into());
         }
@@ -583,11 +583,9 @@ impl KneeStudy {
             .belt
             .ratios
             .iter()
-            .find(|r| !(r.is_finite() && **r != 0.0))
+            .find(|r| !(r.is_finite() && **r > 0.0))
         {
-            return Err(
-                InvalidInput::new("belt.ratios", r, "each must be finite and not zero").into(),
-            );
+            return Err(InvalidInput::new("belt.ratios", r, "each must be finite and > 0").into());
         }
         self.drive.check()?;
         let e = self.driver.regen_efficiency.si();

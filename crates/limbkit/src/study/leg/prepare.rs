@@ -115,6 +115,14 @@ fn check_chain(chain: &Chain, model: &str) -> Result<(), Error> {
 
 /// `[trajectory]` for an `n`-joint chain, and how it was made (for reports).
 fn trajectory_for(t: &TrajectorySpec, n: usize) -> Result<(Trajectory, String), Error> {
+    let c = t.cycle_time.si();
+    if !(c.is_finite() && c > 0.0) {
+        return Err(invalid(
+            "trajectory.cycle_time",
+            t.cycle_time,
+            "must be a positive duration (one gait cycle, e.g. \"2.52 s\")",
+        ));
+    }
     match t.kind.as_str() {
         "seed001" => seed001_trajectory(t, n),
         "gait" => gait_trajectory(t),
@@ -390,10 +398,14 @@ fn check_optimize(o: &OptimizeSpec, masses: &InfillMassTable, n: usize) -> Resul
             "must be positive",
         ));
     }
-    if o.repeats == 0 {
-        return Err(invalid("optimize.repeats", 0, "must be at least 1"));
-    }
-    o.pso()?;
+    let pso = o.pso()?;
+    crate::limits::swarm(
+        "optimize.",
+        pso.particles(),
+        pso.generations(),
+        "optimize.repeats",
+        o.repeats,
+    )?;
     Ok(())
 }
 
