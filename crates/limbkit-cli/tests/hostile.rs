@@ -423,10 +423,10 @@ fn study_cases(d: &Path) -> Vec<Case> {
         "bounds.r2",
     );
 
-    let knee = default_study(&["knee"]);
+    let knee = default_study(&["knee", "study"]);
     let mut knee_case = |name: &'static str, from: &str, to: &str, names: &'static str| {
         let p = put(d, &format!("knee-{}.toml", v.len()), edit(&knee, from, to));
-        v.push(case(name, &["knee", &p], 2, names));
+        v.push(case(name, &["knee", "study", &p], 2, names));
     };
     knee_case(
         "knee: 1e9 particles",
@@ -567,7 +567,7 @@ fn flag_cases(d: &Path) -> Vec<Case> {
             "--sweep 1e9",
             &["fourbar", "analyze", "--sweep", "1000000000"],
             2,
-            "--sweep: at most",
+            "--sweep = 1000000000: at most 1,000,000 points",
         ),
         case(
             "--r1 30 m m",
@@ -648,10 +648,38 @@ fn flag_cases(d: &Path) -> Vec<Case> {
             "--qd",
         ),
         case(
-            "dynamics qdd 1e308",
-            &["chain", "dynamics", "--q", "0,0,0", "--qdd", "1e308,0,0"],
+            "dynamics qdd 1e308 on every joint",
+            &[
+                "chain",
+                "dynamics",
+                "--q",
+                "0,0,0",
+                "--qdd",
+                "1e308,1e308,1e308",
+            ],
             2,
             "--qdd",
+        ),
+        case(
+            "dynamics qdd 1e308 on one joint (valid: finite)",
+            &["chain", "dynamics", "--q", "0,0,0", "--qdd", "1e308,0,0"],
+            0,
+            "tau",
+        ),
+        case(
+            "compliance force 1e308 (valid: finite)",
+            &[
+                "chain",
+                "compliance",
+                "--q",
+                "0,0,0",
+                "--stiffness",
+                "1e5,1e5,1e5",
+                "--force",
+                "1e308,1e308,1e308",
+            ],
+            0,
+            "deflection",
         ),
         case(
             "dynamics qdd 1e-320",
@@ -693,7 +721,7 @@ fn flag_cases(d: &Path) -> Vec<Case> {
                 "--q",
                 "0,0,0",
                 "--stiffness",
-                "1e5,1e5,1e5",
+                "1e-290,1,1",
                 "--force",
                 "1e308,1e308,1e308",
             ],
@@ -739,13 +767,7 @@ fn flag_cases(d: &Path) -> Vec<Case> {
         names: "output_torque",
     });
     // Chain models: limits min = max and swapped, lengths and masses of 1e300, a deep URDF.
-    let model = default_study(&[
-        "chain",
-        "show",
-        "--model",
-        "builtin:prosthesis3",
-        "--print-model",
-    ]);
+    let model = include_str!("../../limbkit/models/prosthesis3.toml").to_string();
     let mut model_case = |name: &'static str, text: String, names: &'static str| {
         let p = put(d, &format!("model-{}.toml", v.len()), text);
         v.push(case(

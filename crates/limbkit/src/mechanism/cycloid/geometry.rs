@@ -343,13 +343,28 @@ impl CycloidDisc {
             // Holes that cannot exist at all (as opposed to thin webs, which are findings):
             // a hole reaching past the pin circle, or covering the disc centre.
             let hole_radius = rop + e + c / 2.0;
-            if hole_circle + hole_radius >= r {
+            // The hole circle is the culprit when the user placed it beyond the profile root;
+            // otherwise the holes are too large.
+            let circle_given = spec.output_hole_circle_diameter.is_some() && hole_circle >= root;
+            if hole_circle + hole_radius >= r && circle_given {
                 return Err(CycloidError::InvalidParameter {
                     parameter: "output_hole_circle_diameter",
                     value: format!("{} mm", 2.0 * hole_circle * 1e3),
                     reason: format!(
                         "output holes of Ø{} mm on it reach past the pin circle R = {} mm: the hole circle plus one hole radius must stay inside the disc",
                         2.0 * hole_radius * 1e3,
+                        r * 1e3
+                    ),
+                });
+            }
+            if hole_circle + hole_radius >= r {
+                return Err(CycloidError::InvalidParameter {
+                    parameter: "output_pin_radius",
+                    value: format!("{} mm", rop * 1e3),
+                    reason: format!(
+                        "output holes of Ø{} mm (2 × (pin radius + e) + clearance) on the Ø{} mm hole circle reach past the pin circle R = {} mm",
+                        2.0 * hole_radius * 1e3,
+                        2.0 * hole_circle * 1e3,
                         r * 1e3
                     ),
                 });
