@@ -88,6 +88,17 @@ impl From<output::OutputError> for CliError {
     }
 }
 
+/// Refuses a result holding an infinite or NaN number (an input made it overflow) instead of
+/// printing `inf` or writing `null`: exit 2, naming the result field.
+pub(crate) fn finite<T: serde::Serialize + ?Sized>(value: &T) -> Result<(), CliError> {
+    match limbkit::report::finite::first_non_finite(value) {
+        None => Ok(()),
+        Some(path) => Err(CliError::Input(format!(
+            "result `{path}` is not finite: an input is too large or too small for it"
+        ))),
+    }
+}
+
 /// Reads the study file given on the command line, or the built-in default.
 pub(crate) fn study_source(
     path: Option<&Path>,

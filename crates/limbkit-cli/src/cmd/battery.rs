@@ -2,7 +2,7 @@
 
 use limbkit::study::battery;
 
-use crate::cli::common::{CliError, Format, StudyCommandArgs, print_table, study_source};
+use crate::cli::common::{CliError, Format, StudyCommandArgs, finite, print_table, study_source};
 
 pub(crate) fn run(args: &StudyCommandArgs) -> Result<(), CliError> {
     if args.print_default {
@@ -13,6 +13,7 @@ pub(crate) fn run(args: &StudyCommandArgs) -> Result<(), CliError> {
     let study = battery::load(&src)?;
     args.output.precheck()?;
     let out = battery::run(&study)?;
+    finite(&out)?;
     if args.output.out.is_some() {
         args.output.write(&out.outputs(&src)?)?;
     }

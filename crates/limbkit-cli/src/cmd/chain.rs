@@ -8,7 +8,7 @@ use limbkit::chain::{Chain, ChainError, JointQuantity, JointState, ModelSource};
 use limbkit::study::chain::{self as study, IkMethod, StatesOutcome, TitledTables};
 use limbkit::units::Dimension;
 
-use crate::cli::common::{CliError, Format, flag_name, print_table, read_text};
+use crate::cli::common::{CliError, Format, finite, flag_name, print_table, read_text};
 
 /// Arguments of `limbkit chain`.
 #[derive(Debug, Args)]
@@ -199,6 +199,7 @@ where
     StatesOutcome<S, E>: serde::Serialize,
     S: TitledTables,
 {
+    finite(outcome)?;
     match format {
         Format::Json => print_json(outcome)?,
         Format::Table => {
@@ -269,6 +270,7 @@ fn ik(a: &IkArgs) -> Result<(), CliError> {
         _ => None,
     };
     let out = study::ik(&chain, target, method, q0.as_deref())?;
+    finite(&out)?;
     match a.format {
         Format::Json => print_json(&out),
         Format::Table => {

@@ -12,7 +12,7 @@ use limbkit::study::cycloid::{self, CycloidStudy, LoadSection, MaterialSpec};
 use limbkit::units::{Dimension, Length, Torque};
 
 use crate::cli::common::{
-    CliError, Format, OutputArgs, named_values, print_table, quantity_flag, study_source,
+    CliError, Format, OutputArgs, finite, named_values, print_table, quantity_flag, study_source,
 };
 
 /// Arguments of `limbkit cycloid`.
@@ -237,6 +237,7 @@ fn design(args: &DesignArgs) -> Result<(), CliError> {
     let said = apply(args, &mut study)?;
     args.output.precheck()?;
     let out = cycloid::run(&study)?;
+    finite(&out.design_json(None))?;
     match args.output.format {
         Format::Json => args.output.print_json(&out.design_json(args.points))?,
         Format::Table => {

@@ -12,8 +12,8 @@ use limbkit::study::fourbar;
 use limbkit::units::{Dimension, parse_list, to_unit};
 
 use crate::cli::common::{
-    Bar, CliError, Format, OutputArgs, StudyCommandArgs, flag_name, print_table, quantity_flag,
-    study_source,
+    Bar, CliError, Format, OutputArgs, StudyCommandArgs, finite, flag_name, print_table,
+    quantity_flag, study_source,
 };
 
 /// Arguments of `limbkit fourbar`.
@@ -321,6 +321,7 @@ fn analyze(a: &AnalyzeArgs) -> Result<(), CliError> {
     };
     a.output.precheck()?;
     let out = analysis::analyze(&fb, &opts).map_err(|e| linkage_error(&e))?;
+    finite(&out)?;
     if a.output.out.is_some() {
         a.output.write(&fourbar::analyze::outputs(&out)?)?;
     }

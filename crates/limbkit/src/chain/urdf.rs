@@ -413,6 +413,41 @@ mod tests {
         assert!((c.total_mass() - 3.0).abs() < 1e-15);
     }
 
+    /// Inputs that once overflowed the stack or ran for minutes (issue 19): deep nesting and
+    /// long chains are refused by the streaming pre-scan, before urdf-rs recurses.
+    #[test]
+    fn deep_or_huge_xml_is_refused_before_parsing() {
+        let nested = format!(
+            "<robot name=\"n\">{}{}</robot>",
+            "<a>".repeat(100_000),
+            "</a>".repeat(100_000)
+        );
+        let e = Chain::from_urdf_str(&nested, [0.0; 3]).unwrap_err();
+        assert!(e.to_string().contains("nest deeper than 64"), "{e}");
+        let mut long = String::from("<robot name=\"l\">");
+        for k in 0..20_000 {
+            long.push_str(&format!("<link name=\"l{k}\"/>"));
+        }
+        long.push_str("</robot>");
+        let e = Chain::from_urdf_str(&long, [0.0; 3]).unwrap_err();
+        assert!(e.to_string().contains("more than 1000 links"), "{e}");
+        let many = format!(
+            "<robot name=\"m\"><link name=\"a\">{}</link></robot>",
+            "<b/>".repeat(100_001)
+        );
+        let e = Chain::from_urdf_str(&many, [0.0; 3]).unwrap_err();
+        assert!(e.to_string().contains("XML elements"), "{e}");
+        // At the limits, a real chain still reads.
+        assert!(
+            prescan(&format!(
+                "<robot name=\"r\">{}{}</robot>",
+                "<a>".repeat(63),
+                "</a>".repeat(63)
+            ))
+            .is_ok()
+        );
+    }
+
     #[test]
     fn trees_and_unsupported_joints_are_refused() {
         let tree = PENDULUM.replace(

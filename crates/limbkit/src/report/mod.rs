@@ -4,10 +4,12 @@
 //! * [`html`]: tables (CSV/HTML) and the self-contained `report.html`.
 //! * [`output`]: an in-memory set of files written to `--out DIR` atomically.
 //! * [`render`]: one SVG/PNG rendering helper for every figure and drawing.
+//! * [`finite`]: the guard that every number of a result is finite before it is printed.
 //!
 //! This is the edge of the library: numeric modules return plain data, studies turn it into a
 //! [`output::OutputSet`], and only [`output::write_dir`] touches the file system.
 
+pub mod finite;
 pub mod html;
 pub mod output;
 pub mod plot;

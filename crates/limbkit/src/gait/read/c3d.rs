@@ -712,4 +712,43 @@ mod tests {
                 .contains("processor")
         );
     }
+
+    /// The fuzz seed (Intel, 6 points, 1 analog channel, frames 1–301 at 100 Hz, 2 parameter
+    /// blocks from block 2, data from block 4), mutated: each lie is refused naming its field.
+    #[test]
+    fn header_lies_are_refused_naming_the_field() {
+        let seed: &[u8] = include_bytes!("../../../../../fuzz/seeds/c3d_reader/rawdata.c3d");
+        assert!(read(seed, "ok.c3d").is_ok());
+        let word = |b: &mut Vec<u8>, w: usize, v: u16| {
+            b[2 * (w - 1)..2 * w].copy_from_slice(&v.to_le_bytes());
+        };
+        let cases: Vec<(Box<dyn Fn(&mut Vec<u8>)>, &str)> = vec![
+            (
+                Box::new(|b| b[20..24].copy_from_slice(&0f32.to_le_bytes())),
+                "frame rate",
+            ),
+            (
+                Box::new(|b| b[20..24].copy_from_slice(&f32::NAN.to_le_bytes())),
+                "frame rate",
+            ),
+            (
+                Box::new(|b| b[20..24].copy_from_slice(&(-100f32).to_le_bytes())),
+                "frame rate",
+            ),
+            (Box::new(move |b| word(b, 4, 0)), "first frame"),
+            (Box::new(move |b| word(b, 4, 400)), "last frame"),
+            (Box::new(move |b| word(b, 5, 0)), "last frame"),
+            (Box::new(move |b| word(b, 2, 60)), "point count"),
+            (Box::new(|b| b[512 + 2] = 0), "parameter block count"),
+            (Box::new(|b| b[512 + 2] = 9), "parameter block count"),
+            (Box::new(|b| b.truncate(20_000)), "truncated"),
+            (Box::new(|b| b.truncate(1000)), "truncated"),
+        ];
+        for (k, (mutate, field)) in cases.iter().enumerate() {
+            let mut b = seed.to_vec();
+            mutate(&mut b);
+            let e = read(&b, "x.c3d").expect_err(&format!("case {k} must be refused"));
+            assert!(e.to_string().contains(field), "case {k}: {e}");
+        }
+    }
 }
