@@ -12,7 +12,7 @@ use limbkit::study::cycloid::{self, CycloidStudy, LoadSection, MaterialSpec};
 use limbkit::units::{Dimension, Length, Torque};
 
 use crate::cli::common::{
-    CliError, Format, OutputArgs, named_values, print_table, quantity_flag, study_source,
+    CliError, Format, OutputArgs, finite, named_values, print_table, quantity_flag, study_source,
 };
 
 /// Arguments of `limbkit cycloid`.
@@ -222,7 +222,7 @@ pub(crate) fn run(args: &CycloidArgs) -> Result<(), CliError> {
 
 fn design(args: &DesignArgs) -> Result<(), CliError> {
     if args.print_default {
-        print!("{}", cycloid::DEFAULT_STUDY);
+        out!("{}", cycloid::DEFAULT_STUDY);
         return Ok(());
     }
     if let Some(k) = args.points {
@@ -237,11 +237,12 @@ fn design(args: &DesignArgs) -> Result<(), CliError> {
     let said = apply(args, &mut study)?;
     args.output.precheck()?;
     let out = cycloid::run(&study)?;
+    finite(&out.design_json(None))?;
     match args.output.format {
         Format::Json => args.output.print_json(&out.design_json(args.points))?,
         Format::Table => {
             let v = &out.validation;
-            println!(
+            outln!(
                 "cycloid disc n = {}, D = {} mm, e = {} mm, ε = {} mm: {}",
                 out.disc.lobes,
                 out.disc.pin_circle_diameter_mm,
@@ -254,7 +255,7 @@ fn design(args: &DesignArgs) -> Result<(), CliError> {
                 print_table(&out.findings_table());
             }
             if let Some(note) = &out.load_note {
-                println!("load analysis: {note}");
+                outln!("load analysis: {note}");
             }
         }
     }

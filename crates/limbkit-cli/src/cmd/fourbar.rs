@@ -12,8 +12,8 @@ use limbkit::study::fourbar;
 use limbkit::units::{Dimension, parse_list, to_unit};
 
 use crate::cli::common::{
-    Bar, CliError, Format, OutputArgs, StudyCommandArgs, flag_name, print_table, quantity_flag,
-    study_source,
+    Bar, CliError, Format, OutputArgs, StudyCommandArgs, finite, flag_name, print_table,
+    quantity_flag, study_source,
 };
 
 /// Arguments of `limbkit fourbar`.
@@ -224,7 +224,7 @@ pub(crate) fn run(args: &FourbarArgs, quiet: bool) -> Result<(), CliError> {
 
 fn synthesize(args: &StudyCommandArgs, quiet: bool) -> Result<(), CliError> {
     if args.print_default {
-        print!("{}", fourbar::DEFAULT_STUDY);
+        out!("{}", fourbar::DEFAULT_STUDY);
         return Ok(());
     }
     let src = study_source(args.study.as_deref(), "fourbar", fourbar::DEFAULT_STUDY)?;
@@ -237,7 +237,7 @@ fn synthesize(args: &StudyCommandArgs, quiet: bool) -> Result<(), CliError> {
     match args.output.format {
         Format::Json => args.output.print_json(&out)?,
         Format::Table => {
-            println!(
+            outln!(
                 "four-bar synthesis: {} runs x {} evaluations, {} feasible; objective best {} {unit}, median {}, worst {}; {} ms per run",
                 out.runs.len(),
                 out.evaluations_per_run,
@@ -248,8 +248,8 @@ fn synthesize(args: &StudyCommandArgs, quiet: bool) -> Result<(), CliError> {
                 fmt_num(out.time_per_run_ms, 3),
                 unit = out.objective_unit,
             );
-            println!("target: {}", out.target_source);
-            println!("{}", out.conventions);
+            outln!("target: {}", out.target_source);
+            outln!("{}", out.conventions);
             print_table(&out.comparison_table());
             print_table(&out.runs_table());
         }
@@ -282,7 +282,16 @@ fn analyze(a: &AnalyzeArgs) -> Result<(), CliError> {
                 "--sweep: give at least 1 crank angle".into(),
             ));
         }
-        (None, Some(n)) => KneeSweep::uniform_angles(n),
+        (None, Some(n)) => {
+            limbkit::limits::at_most(
+                "--sweep",
+                n as u64,
+                limbkit::limits::MAX_SWEEP_POINTS as u64,
+                "points",
+            )
+            .map_err(|e| CliError::from(limbkit::Error::from(e)))?;
+            KneeSweep::uniform_angles(n)
+        }
         (None, None) => defaults.theta1.clone(),
     };
     let opts = AnalysisOptions {
@@ -313,15 +322,16 @@ fn analyze(a: &AnalyzeArgs) -> Result<(), CliError> {
     };
     a.output.precheck()?;
     let out = analysis::analyze(&fb, &opts).map_err(|e| linkage_error(&e))?;
+    finite(&out)?;
     if a.output.out.is_some() {
         a.output.write(&fourbar::analyze::outputs(&out)?)?;
     }
     match a.output.format {
         Format::Json => a.output.print_json(&out)?,
         Format::Table => {
-            println!("{}", out.summary_text());
+            outln!("{}", out.summary_text());
             print_table(&out.dimension_table());
-            println!(
+            outln!(
                 "poses (loop-closure residual ≤ {} mm):",
                 fmt_num(out.max_loop_residual_mm, 2)
             );

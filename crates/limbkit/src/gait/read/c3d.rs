@@ -237,6 +237,38 @@ impl Header {
             ));
         }
         let dstart = (data_block - 1) * 512;
+        let param_blocks = usize::from(bytes[pstart + 2]);
+        if param_blocks == 0 || pstart + param_blocks * 512 > dstart {
+            return Err(err(
+                "parameter section",
+                format!(
+                    "parameter block count {param_blocks} (byte 3 of block {pblock}): it must be at least 1 and end before the data section at block {data_block}"
+                ),
+            ));
+        }
+        if bytes.len() < pstart + param_blocks * 512 {
+            return Err(err(
+                "parameter section",
+                format!(
+                    "{param_blocks} parameter blocks from byte {pstart} run past the end of the file ({} bytes; truncated?)",
+                    bytes.len()
+                ),
+            ));
+        }
+        let rate = b.f32(20).unwrap_or(f32::NAN);
+        if !(rate.is_finite() && rate > 0.0) {
+            return Err(err(
+                "header",
+                format!("frame rate (words 11-12) {rate} Hz: it must be finite and positive"),
+            ));
+        }
+        let first_frame = usize::from(h(4));
+        if first_frame == 0 {
+            return Err(err(
+                "header",
+                "first frame (word 4) is 0; C3D frames count from 1".to_string(),
+            ));
+        }
         if bytes.len() < dstart {
             return Err(err(
                 "data section",
@@ -252,10 +284,10 @@ impl Header {
             dstart,
             points: usize::from(h(2)),
             analog_per_frame: usize::from(h(3)),
-            first_frame: usize::from(h(4)),
+            first_frame,
             last_frame: usize::from(h(5)),
             scale: b.f32(12).unwrap_or(1.0),
-            rate: b.f32(20).unwrap_or(0.0),
+            rate,
         })
     }
 }
@@ -278,7 +310,19 @@ impl Layout {
     fn of(h: &Header, b: &Bytes<'_>, find: &Find<'_>, err: &Err<'_>) -> Result<Self, GaitError> {
         let int = |g: &str, n: &str| find(g, n).and_then(|q| q.ints(b).first().copied());
         let float = |g: &str, n: &str| find(g, n).and_then(|q| q.floats(b).first().copied());
-        let n_points = int("POINT", "USED").map_or(h.points, |v| v.max(0) as usize);
+        let n_points = match int("POINT", "USED") {
+            Some(v) if v < 0 || v as usize != h.points => {
+                return Err(err(
+                    "header",
+                    format!(
+                        "point count (word 2) {} differs from POINT:USED {v}",
+                        h.points
+                    ),
+                ));
+            }
+            Some(v) => v as usize,
+            None => h.points,
+        };
         let scale = float("POINT", "SCALE").unwrap_or(f64::from(h.scale));
         let is_float = scale < 0.0;
         let scale = scale.abs();
@@ -300,12 +344,22 @@ impl Layout {
                 "no points and no analog channels".to_string(),
             ));
         }
-        let header_frames = if h.last_frame >= h.first_frame && h.first_frame > 0 {
-            h.last_frame - h.first_frame + 1
-        } else {
-            0
-        };
         let param_frames = int("POINT", "FRAMES").map(|v| (v as u16) as usize);
+        // The header's last frame is a 16-bit word: a longer trial wraps it, and then
+        // POINT:FRAMES gives the count.
+        let header_frames = if h.last_frame >= h.first_frame {
+            h.last_frame - h.first_frame + 1
+        } else if param_frames.is_some_and(|f| f + h.first_frame > usize::from(u16::MAX)) {
+            0
+        } else {
+            return Err(err(
+                "header",
+                format!(
+                    "last frame (word 5) {} is before the first frame (word 4) {}",
+                    h.last_frame, h.first_frame
+                ),
+            ));
+        };
         let n_frames = match param_frames {
             Some(f) if f > header_frames => f,
             _ => header_frames,
@@ -657,5 +711,44 @@ mod tests {
                 .to_string()
                 .contains("processor")
         );
+    }
+
+    /// The fuzz seed (Intel, 6 points, 1 analog channel, frames 1–301 at 100 Hz, 2 parameter
+    /// blocks from block 2, data from block 4), mutated: each lie is refused naming its field.
+    #[test]
+    fn header_lies_are_refused_naming_the_field() {
+        let seed: &[u8] = include_bytes!("../../../../../fuzz/seeds/c3d_reader/rawdata.c3d");
+        assert!(read(seed, "ok.c3d").is_ok());
+        let word = |b: &mut Vec<u8>, w: usize, v: u16| {
+            b[2 * (w - 1)..2 * w].copy_from_slice(&v.to_le_bytes());
+        };
+        let cases: Vec<(Box<dyn Fn(&mut Vec<u8>)>, &str)> = vec![
+            (
+                Box::new(|b| b[20..24].copy_from_slice(&0f32.to_le_bytes())),
+                "frame rate",
+            ),
+            (
+                Box::new(|b| b[20..24].copy_from_slice(&f32::NAN.to_le_bytes())),
+                "frame rate",
+            ),
+            (
+                Box::new(|b| b[20..24].copy_from_slice(&(-100f32).to_le_bytes())),
+                "frame rate",
+            ),
+            (Box::new(move |b| word(b, 4, 0)), "first frame"),
+            (Box::new(move |b| word(b, 4, 400)), "last frame"),
+            (Box::new(move |b| word(b, 5, 0)), "last frame"),
+            (Box::new(move |b| word(b, 2, 60)), "point count"),
+            (Box::new(|b| b[512 + 2] = 0), "parameter block count"),
+            (Box::new(|b| b[512 + 2] = 9), "parameter block count"),
+            (Box::new(|b| b.truncate(20_000)), "truncated"),
+            (Box::new(|b| b.truncate(1000)), "truncated"),
+        ];
+        for (k, (mutate, field)) in cases.iter().enumerate() {
+            let mut b = seed.to_vec();
+            mutate(&mut b);
+            let e = read(&b, "x.c3d").expect_err(&format!("case {k} must be refused"));
+            assert!(e.to_string().contains(field), "case {k}: {e}");
+        }
     }
 }
