@@ -173,7 +173,7 @@ pub fn swarm(
     };
     in_range(repeats_field, repeats as u64, 1, max_repeats as u64, "runs")?;
     evaluations(
-        prefix.trim_end_matches('.'),
+        &format!("{prefix}particles × {prefix}generations × {repeats_field}"),
         particles,
         generations,
         repeats,
@@ -308,7 +308,9 @@ mod tests {
         );
         assert!(swarm("--", 2, 1, "--seeds", 1001).is_ok());
         let e = swarm("pso.", 100_000, 1_000_000, "pso.repeats", 1000).unwrap_err();
-        assert_eq!(e.field, "pso");
+        assert_eq!(e.field, "pso.particles × pso.generations × pso.repeats");
+        let e = swarm("--", 40, 1_000_000, "--seeds", 1).unwrap_err();
+        assert_eq!(e.field, "--particles × --generations × --seeds");
     }
 
     #[test]

@@ -156,9 +156,9 @@ fn simulate(a: &SimulateArgs) -> Result<(), CliError> {
             print_table(&sim.table());
             let b = sim.battery_line();
             if !b.is_empty() {
-                println!("{b}");
+                outln!("{b}");
             }
-            println!("{}", sim.balance_line());
+            outln!("{}", sim.balance_line());
             print_table(&sim.energy_table());
         }
     }
@@ -235,7 +235,7 @@ fn tune(a: &TuneArgs, quiet: bool) -> Result<(), CliError> {
     match a.output.format {
         Format::Json => a.output.print_json(&out)?,
         Format::Table => {
-            println!(
+            outln!(
                 "leg tune ({} mode, seed {}, {} evaluations): {}",
                 spec.mode,
                 spec.seed,
@@ -247,7 +247,7 @@ fn tune(a: &TuneArgs, quiet: bool) -> Result<(), CliError> {
                 }
             );
             print_table(&out.table());
-            print!("{}", out.fragment);
+            out!("{}", out.fragment);
         }
     }
     Ok(())
