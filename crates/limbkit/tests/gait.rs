@@ -238,7 +238,7 @@ fn check_against_public(s: &GaitSummary, r: &serde_json::Value, with_events: boo
         assert!((st.stance_pct.unwrap() - f(&p["stance_pct"])).abs() < tol_pct);
         assert!((st.peak_swing_time_pct - f(&p["peak_swing_time_pct"])).abs() < tol_pct);
     }
-    assert!((s.knee_rom_mean_deg - f(&r["knee_rom_mean_deg"])).abs() < 0.3);
+    assert!((s.knee_rom_mean_deg.expect("strides") - f(&r["knee_rom_mean_deg"])).abs() < 0.3);
     assert!(s.knee_rom_sd_deg.is_none() && r["knee_rom_sd_deg"].is_null());
     // Mean curves at 0, 10, …, 100 %: grid index 10·k of the 101-point grid.
     for (key, rkey) in [

@@ -141,6 +141,7 @@ impl OutputArgs {
 
     /// Prints `value` as one JSON document on stdout.
     pub(crate) fn print_json<T: serde::Serialize>(&self, value: &T) -> Result<(), CliError> {
+        finite(value)?;
         let s =
             serde_json::to_string_pretty(value).map_err(|e| CliError::Internal(e.to_string()))?;
         outln!("{s}");

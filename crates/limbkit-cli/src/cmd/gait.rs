@@ -217,10 +217,10 @@ fn print_summary(s: &GaitSummary) {
         outln!(
             "{} strides: knee RoM {}{} deg, peak swing flexion {}{} deg, stride {}{} s",
             s.n_strides,
-            fmt_num(s.knee_rom_mean_deg, 4),
+            fmt_num(s.knee_rom_mean_deg.unwrap_or(f64::NAN), 4),
             s.knee_rom_sd_deg
                 .map_or(String::new(), |d| format!(" ± {}", fmt_num(d, 3))),
-            fmt_num(s.peak_swing_knee_flexion_mean_deg, 4),
+            fmt_num(s.peak_swing_knee_flexion_mean_deg.unwrap_or(f64::NAN), 4),
             s.peak_swing_knee_flexion_sd_deg
                 .map_or(String::new(), |d| format!(" ± {}", fmt_num(d, 3))),
             fmt_num(s.stride_duration_mean_s, 4),

@@ -73,10 +73,11 @@ fn report(s: &GaitSummary, svg: String) -> Report {
 fn strides_section(s: &GaitSummary) -> Section {
     let mut sec = Section::new("Strides")
         .paragraph(format!(
-            "{}: {} leg, {} Hz, heel strikes by {}; {}.",
+            "{}: {} leg, {}, heel strikes by {}; {}.",
             s.source,
             s.side,
-            fmt_num(s.sample_rate_hz, 5),
+            s.sample_rate_hz
+                .map_or_else(|| "no sample rate (a table)".to_string(), |f| format!("{} Hz", fmt_num(f, 5))),
             s.heel_strike_method,
             match s.lowpass_hz {
                 Some(f) => format!(

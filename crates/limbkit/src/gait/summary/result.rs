@@ -96,8 +96,8 @@ pub struct GaitSummary {
     pub trials: Vec<String>,
     /// The leg analysed.
     pub side: Side,
-    /// Sample rate (Hz).
-    pub sample_rate_hz: f64,
+    /// Sample rate of the recording (Hz), or `null` for a normative table (no recording).
+    pub sample_rate_hz: Option<f64>,
     /// Low-pass cutoff (Hz, −3 dB of the zero-phase filter), or `null` if not filtered.
     pub lowpass_hz: Option<f64>,
     /// Longest gap filled by interpolation (s).
@@ -120,12 +120,12 @@ pub struct GaitSummary {
     pub excluded_strides: Vec<ExcludedStride>,
     /// Number of included strides.
     pub n_strides: usize,
-    /// Mean knee RoM over strides (deg).
-    pub knee_rom_mean_deg: f64,
+    /// Mean knee RoM over strides (deg); `null` for a normative table (no strides).
+    pub knee_rom_mean_deg: Option<f64>,
     /// SD of the knee RoM (deg); `null` for one stride.
     pub knee_rom_sd_deg: Option<f64>,
-    /// Mean peak swing knee flexion (deg).
-    pub peak_swing_knee_flexion_mean_deg: f64,
+    /// Mean peak swing knee flexion over strides (deg); `null` for a normative table.
+    pub peak_swing_knee_flexion_mean_deg: Option<f64>,
     /// Its SD (deg).
     pub peak_swing_knee_flexion_sd_deg: Option<f64>,
     /// Mean stride duration (s).
