@@ -49,8 +49,10 @@ use crate::study::fourbar::synthesize::DesignObjective;
 pub const DESIGN_SUBSTEPS: usize = 2;
 
 /// Gait samples per stride of the swarm's schedules, at most (the chosen design's check uses
-/// `[report] samples`).
-pub const DESIGN_SAMPLES: usize = 50;
+/// `[report] samples`). 50 were too few: on the default study the swarm found a schedule that
+/// only the coarse grid could follow (40 J per stride on it, 580 J on the full grid); at 100 the
+/// chosen design's energy, current and winding temperature agree with the full check within 5 %.
+pub const DESIGN_SAMPLES: usize = 100;
 
 /// Crank angles per crank motion on which the swarm's schedules bracket the knee link's
 /// critical points (the chosen design's check uses

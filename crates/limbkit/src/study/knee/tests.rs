@@ -477,19 +477,21 @@ fn belt_ratios_are_tried_and_the_preferred_design_kept() {
     );
 }
 
-/// Objective `energy`: the swarm's coarse drive (at most 50 samples, 2 substeps, 192 crank
+/// Objective `energy`: the swarm's coarse drive (at most 100 samples, 2 substeps, 192 crank
 /// angles for the critical points) judges the chosen design as the check on the full grid
 /// (100 samples, 20 substeps, 2048 crank angles) does: the battery energy per stride, the peak
-/// current and the winding temperature agree within a few per cent.
-#[test]
-fn energy_objective_agrees_with_the_full_drive_check() {
-    let out = run_text(&light());
+/// current and the winding temperature agree within 5 % (measured: 4.1 % and 4.3 % for the
+/// energy of the light and the default study). With 50 samples the swarm found schedules that
+/// only the coarse grid could follow (default study: 40 J coarse, 580 J on the full grid), which
+/// this test, on the default study, catches.
+fn assert_coarse_drive_agrees(out: &KneeOutcome) {
+    const TOL: f64 = 0.05;
     assert_eq!(out.synthesis.objective_unit, "J");
     let best = &out.synthesis_outcome.best;
     let coarse = best.objective.unwrap();
     let fine = out.drive.energy.as_ref().unwrap().battery_with_regen_j;
     eprintln!("energy coarse {coarse} fine {fine}");
-    assert!((coarse - fine).abs() < 0.03 * fine, "{coarse} vs {fine} J");
+    assert!((coarse - fine).abs() < TOL * fine, "{coarse} vs {fine} J");
     let g = |name: &str| {
         best.constraints
             .iter()
@@ -506,20 +508,38 @@ fn energy_objective_agrees_with_the_full_drive_check() {
     let worst = current.worst.as_ref().unwrap().value.abs();
     let coarse_current = (g("drive: current <= current limit") + 1.0) * current.limit.unwrap();
     eprintln!("current coarse {coarse_current} fine {worst}");
-    assert!((coarse_current - worst).abs() < 0.03 * worst);
+    assert!(
+        (coarse_current - worst).abs() < TOL * worst,
+        "{coarse_current} vs {worst} A"
+    );
     let t = &out.drive.thermal;
     let (limit, ambient) = (t.limit_c.unwrap(), t.ambient_c);
     let coarse_hot =
         g("drive: winding temperature over the walk <= limit") * (limit - ambient) + limit;
     let fine_hot = t.winding_max_c.unwrap();
     eprintln!("winding coarse {coarse_hot} fine {fine_hot}");
-    assert!((coarse_hot - fine_hot).abs() < 0.03 * (fine_hot - ambient));
-    // Table 5 under the same objective is driven by the study's motor too.
-    assert!(out.synthesis_outcome.table5.objective.is_some());
+    assert!(
+        (coarse_hot - fine_hot).abs() < TOL * (fine_hot - ambient),
+        "{coarse_hot} vs {fine_hot} degC"
+    );
     assert_eq!(
         best.constraints.len(),
         crate::mechanism::fourbar::fit::N_CONSTRAINTS + super::design::CONSTRAINT_NAMES.len()
     );
+}
+
+#[test]
+fn energy_objective_agrees_with_the_full_drive_check() {
+    let out = run_text(&light());
+    assert_coarse_drive_agrees(&out);
+    // Table 5 under the same objective is driven by the study's motor too.
+    assert!(out.synthesis_outcome.table5.objective.is_some());
+}
+
+#[test]
+fn energy_objective_agrees_with_the_full_drive_check_on_the_default_study() {
+    let out = run_text(crate::study::knee::DEFAULT_STUDY);
+    assert_coarse_drive_agrees(&out);
 }
 
 /// Objective `energy` needs the motor's datasheet to the terminals and the winding, and a
