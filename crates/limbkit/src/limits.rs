@@ -41,6 +41,10 @@ pub const MAX_EVALUATIONS_PER_RUN: u64 = 100_000_000;
 pub const MAX_STUDY_EVALUATIONS: u64 = 20_000_000;
 /// Most independent repeats of a study's optimisation.
 pub const MAX_REPEATS: usize = 1_000;
+/// Most gear ratios the leg study's drive space offers per joint.
+pub const MAX_DRIVE_RATIOS: usize = 64;
+/// Most motors the leg study's drive space offers per joint.
+pub const MAX_DRIVE_MOTORS: usize = 16;
 /// Most seeds of `optimize bench --seeds`.
 pub const MAX_SEEDS: usize = 10_000;
 /// Most load cases of a battery study.

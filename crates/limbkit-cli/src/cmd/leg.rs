@@ -8,7 +8,7 @@ use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use limbkit::actuator::Mode;
 use limbkit::optimize::Control;
-use limbkit::study::leg::{self, InfillPair, LegCase, LegStudy};
+use limbkit::study::leg::{self, DesignSpace, InfillPair, LegCase, LegStudy};
 
 use crate::cli::common::{
     Bar, CliError, Format, OutputArgs, cancel_flag, print_table, read_text, relative_to_study,
@@ -96,6 +96,10 @@ pub(crate) struct LegOptimizeArgs {
     /// Print the built-in study file and exit.
     #[arg(long)]
     pub print_default: bool,
+    /// Design space: drive (infills, a gear ratio and a motor per joint) or paper (seed 001's
+    /// two infills); default: the study's `[optimize] space`.
+    #[arg(long, value_parser = PossibleValuesParser::new(DesignSpace::NAMES).try_map(|s| s.parse::<DesignSpace>()))]
+    pub space: Option<DesignSpace>,
     #[command(flatten)]
     pub output: OutputArgs,
 }
@@ -179,6 +183,9 @@ fn optimize(a: &LegOptimizeArgs, quiet: bool) -> Result<(), CliError> {
         cancel: Some(cancel),
         progress: &bar,
     };
+    if a.space.unwrap_or(case.optimize.space) == DesignSpace::Drive {
+        return optimize_drive(a, quiet, &case, &src, control, t0);
+    }
     let out = case.optimize(control)?;
     let computed = t0.elapsed();
     if a.output.out.is_some() {
@@ -191,6 +198,7 @@ fn optimize(a: &LegOptimizeArgs, quiet: bool) -> Result<(), CliError> {
         Format::Json => a.output.print_json(&out)?,
         Format::Table => {
             outln!("{}", out.headline());
+            outln!("{}", out.feasibility_sentence());
             outln!("{}", out.binding_note());
             print_table(&out.repeats_table());
             outln!("Table 6 (limbkit's model): average power per actuator");
@@ -205,6 +213,46 @@ fn optimize(a: &LegOptimizeArgs, quiet: bool) -> Result<(), CliError> {
             computed.as_secs_f64(),
             out.details.n_designs,
             out.pso.repeats.len()
+        );
+    }
+    Ok(())
+}
+
+/// `leg optimize` on the drive space: oracle, PSO repeats, optimum per joint.
+fn optimize_drive(
+    a: &LegOptimizeArgs,
+    quiet: bool,
+    case: &LegCase,
+    src: &limbkit::study::StudySource,
+    control: Control<'_>,
+    t0: std::time::Instant,
+) -> Result<(), CliError> {
+    let out = case.optimize_drive(control)?;
+    let computed = t0.elapsed();
+    if a.output.out.is_some() {
+        a.output.write(&out.outputs(case, src)?)?;
+    }
+    match a.output.format {
+        Format::Json => a.output.print_json(&out)?,
+        Format::Table => {
+            outln!("{}", out.headline());
+            outln!("{}", out.design_line());
+            print_table(&out.optimum_table());
+            outln!("{}", out.interior);
+            outln!("{}", out.pso_sentence());
+            print_table(&out.repeats_table());
+            for c in &out.conventions {
+                outln!("convention: {c}");
+            }
+        }
+    }
+    if !quiet && a.output.format == Format::Table {
+        eprintln!(
+            "leg optimize --space drive: {:.3} s wall (study, {} joint drives, oracle over {} designs, {} PSO repeats)",
+            computed.as_secs_f64(),
+            3 * case.optimize.ratios.len() * case.drive_motors.len(),
+            out.oracle.designs,
+            out.repeats.len()
         );
     }
     Ok(())

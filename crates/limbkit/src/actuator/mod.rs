@@ -27,6 +27,7 @@ pub mod sim;
 pub mod thermal;
 
 pub use battery::{Battery, BatteryLife};
+pub use disturbance::drive::{JointDrive, JointEnergy};
 pub use disturbance::{DesignEnergy, EvalPath, LoadDisturbanceModel};
 pub use error::ActuatorError;
 pub use motor::{DcMotor, Gearbox, MOTOR_PRESETS};

@@ -8,7 +8,7 @@ use serde::Serialize;
 use super::simulation::{ActuatorOut, BatteryDesign, BatteryOut, DesignOut, LegSimulation};
 use super::spec::OptimizeSpec;
 use crate::actuator::{
-    Battery, DriveSpec, LoadDisturbanceModel, Mode, PidGains, SimOutcome, SimSettings,
+    Battery, DcMotor, DriveSpec, LoadDisturbanceModel, Mode, PidGains, SimOutcome, SimSettings,
     simulate_coupled,
 };
 use crate::chain::Chain;
@@ -114,6 +114,34 @@ pub struct LegCase {
     pub battery_efficiency: f64,
     /// Steps per gait cycle.
     pub steps_per_cycle: f64,
+    /// The motors of the drive space (`[optimize] motors`), resolved and checked.
+    pub drive_motors: Vec<DriveMotor>,
+}
+
+/// A motor of the drive space with the ratings its constraints need.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DriveMotor {
+    /// Its name in `[optimize] motors`.
+    pub name: String,
+    /// Its label (preset or catalog entry, overrides).
+    pub label: String,
+    /// The DC-motor model (its gains are set per ratio by the drive space).
+    pub motor: DcMotor,
+    /// Peak torque at the shaft (N·m): the rating, else the stall torque `Kt Va / Ra`.
+    pub peak_torque_n_m: f64,
+    /// `true` if the peak torque is the stall torque at the bus voltage (no rating given).
+    pub peak_is_stall: bool,
+    /// Continuous torque rating at the shaft (N·m).
+    pub continuous_torque_n_m: f64,
+    /// Coulomb friction torque at the shaft, `Kt I0` from the no-load current (N·m).
+    pub friction_torque_n_m: f64,
+}
+
+impl DriveMotor {
+    /// Continuous current rating `τ_cont / Kt` (A).
+    pub fn continuous_current_a(&self) -> f64 {
+        self.continuous_torque_n_m / self.motor.torque_constant_n_m_per_a
+    }
 }
 
 impl LegCase {

@@ -46,6 +46,8 @@
 //! * `rows.rs`: the `limbkit reproduce` rows ([`rows()`]).
 
 mod case;
+mod drive;
+mod drive_optimization;
 mod optimization;
 mod prepare;
 mod problem;
@@ -55,7 +57,12 @@ mod simulation;
 mod spec;
 mod tune;
 
-pub use case::{Design, InfillPair, LegCase};
+pub use case::{Design, DriveMotor, InfillPair, LegCase};
+pub use drive::{
+    DirectDrive, DriveOracle, DriveProblem, JOINT_CONSTRAINTS, JointFigures, PAIR_CONSTRAINTS,
+    candidate_drive,
+};
+pub use drive_optimization::{DriveDesignOut, DriveJointOut, DriveOptimization, DriveRun};
 pub use optimization::{
     DesignPoint, ExhaustiveSummary, LegOptimization, OptimizationDetails, PsoRun, PsoSummary,
     Table6Row, Table7Row,
@@ -65,8 +72,9 @@ pub use rows::rows;
 pub use simulation::{ActuatorOut, BatteryOut, DesignOut, LegSimulation};
 pub use simulation::{BALANCE_TOLERANCE, BatteryDesign};
 pub use spec::{
-    ControllerSpec, DEFAULT_STUDY, DesignSpec, Evaluation, GainSpec, GearboxSpec, LegBatterySpec,
-    LegStudy, MaterialsSpec, MotorSpec, OptimizeSpec, SimulationSpec, TrajectorySpec, load,
+    ControllerSpec, DEFAULT_MOTORS, DEFAULT_RATIOS, DEFAULT_STUDY, DesignSpace, DesignSpec,
+    Evaluation, GainSpec, GearboxSpec, LegBatterySpec, LegStudy, MaterialsSpec, MotorSpec,
+    OptimizeSpec, SimulationSpec, TrajectorySpec, load,
 };
 pub use tune::{
     GainFigures, RADIUS_LIMIT, SATURATION_LIMIT, SEARCH_DECADES, TUNE_CONSTRAINTS, TuneOutcome,

@@ -6,7 +6,7 @@
 
 use std::collections::BTreeMap;
 
-use super::case::{Design, LegCase};
+use super::case::{Design, DriveMotor, LegCase};
 use super::spec::{
     ControllerSpec, GearboxSpec, LegBatterySpec, LegStudy, MaterialsSpec, MotorSpec, OptimizeSpec,
     SimulationSpec, TrajectorySpec,
@@ -53,6 +53,7 @@ impl LegStudy {
             pattern: self.design.pattern.clone(),
         };
         check_optimize(&self.optimize, &masses, n)?;
+        let drive_motors = drive_motors_for(&self.optimize, &self.motor, &motor, &motor_label)?;
         let battery = battery_for(&self.battery)?;
         let case = LegCase {
             chain,
@@ -72,6 +73,7 @@ impl LegStudy {
             battery,
             battery_efficiency: self.battery.efficiency.si(),
             steps_per_cycle: self.battery.steps_per_cycle,
+            drive_motors,
         };
         case.masses_of(&case.design)?;
         Ok(case)
@@ -461,6 +463,114 @@ fn check_optimize(o: &OptimizeSpec, masses: &InfillMassTable, n: usize) -> Resul
         o.repeats,
     )?;
     Ok(())
+}
+
+/// `[optimize] motors` of the drive space, each resolved by [`named_motor`] (the one named
+/// like `[motor].preset` is the study's motor `study_motor` with its overrides), with its peak
+/// torque (the rating, else the stall torque `Kt Va / Ra`) and its continuous torque (required:
+/// the RMS-current constraint needs it); and `[optimize] ratios`, each finite and > 0, strictly
+/// increasing.
+///
+/// # Errors
+/// [`Error::Invalid`] naming `optimize.motors[i]` (unknown motor, a datasheet value the model
+/// needs, no continuous torque, a duplicate) or `optimize.ratios[i]`.
+fn drive_motors_for(
+    o: &OptimizeSpec,
+    m: &MotorSpec,
+    study_motor: &DcMotor,
+    study_label: &str,
+) -> Result<Vec<DriveMotor>, Error> {
+    crate::limits::in_range(
+        "optimize.ratios",
+        o.ratios.len() as u64,
+        1,
+        crate::limits::MAX_DRIVE_RATIOS as u64,
+        "gear ratios",
+    )?;
+    for (i, r) in o.ratios.iter().enumerate() {
+        if !(r.is_finite() && *r > 0.0) {
+            return Err(invalid(
+                &format!("optimize.ratios[{i}]"),
+                r,
+                "must be a positive gear ratio (motor speed / joint speed)",
+            ));
+        }
+        if i > 0 && *r <= o.ratios[i - 1] {
+            return Err(invalid(
+                &format!("optimize.ratios[{i}]"),
+                r,
+                "the ratios must be strictly increasing",
+            ));
+        }
+    }
+    crate::limits::in_range(
+        "optimize.motors",
+        o.motors.len() as u64,
+        1,
+        crate::limits::MAX_DRIVE_MOTORS as u64,
+        "motors",
+    )?;
+    let mut out: Vec<DriveMotor> = Vec::with_capacity(o.motors.len());
+    for (i, name) in o.motors.iter().enumerate() {
+        let field = format!("optimize.motors[{i}]");
+        if out.iter().any(|d| &d.name == name) {
+            return Err(invalid(&field, name, "is listed twice"));
+        }
+        let (motor, label) = if *name == m.preset {
+            (*study_motor, format!("{study_label} ([motor] table)"))
+        } else {
+            named_motor(name).map_err(|e| match e {
+                Error::Invalid(x) => invalid(&field, name, &x.reason),
+                other => invalid(&field, name, &other.to_string()),
+            })?
+        };
+        let Some(cont) = motor.continuous_torque_n_m else {
+            return Err(invalid(
+                &field,
+                name,
+                &format!(
+                    "{name} has no continuous_torque (the RMS-current constraint needs it{})",
+                    if *name == m.preset {
+                        "; give [motor] continuous_torque"
+                    } else {
+                        ""
+                    }
+                ),
+            ));
+        };
+        let no_load = if *name == m.preset && m.no_load_current.is_some() {
+            m.no_load_current.map(|c| c.si())
+        } else {
+            crate::actuator::catalog::by_name(name)
+                .ok()
+                .and_then(|spec| spec.get(crate::actuator::catalog::Field::NoLoadCurrent))
+        };
+        let Some(no_load) = no_load else {
+            return Err(invalid(
+                &field,
+                name,
+                &format!(
+                    "{name} has no no_load_current (the friction torque Kt I0 needs it{})",
+                    if *name == m.preset {
+                        "; give [motor] no_load_current"
+                    } else {
+                        ""
+                    }
+                ),
+            ));
+        };
+        let stall = motor.torque_constant_n_m_per_a * motor.supply_voltage_v / motor.resistance_ohm;
+        out.push(DriveMotor {
+            name: name.clone(),
+            label,
+            peak_torque_n_m: motor.peak_torque_n_m.unwrap_or(stall),
+            peak_is_stall: motor.peak_torque_n_m.is_none(),
+            continuous_torque_n_m: cont,
+            friction_torque_n_m: motor.torque_constant_n_m_per_a * no_load,
+            motor,
+        });
+    }
+    Ok(out)
 }
 
 /// `[battery]`: the pack (seed001.table7's arithmetic) and a positive step count per cycle.

@@ -85,7 +85,9 @@ impl DesignValues {
 /// The infill levels in both tables: the infills (%), their mass-table rows and their joint
 /// stiffness (N·m/rad, seed001.table4).
 #[allow(clippy::type_complexity)]
-fn shared_levels(case: &LegCase) -> Result<(Vec<f64>, Vec<usize>, Vec<[f64; 3]>), Error> {
+pub(super) fn shared_levels(
+    case: &LegCase,
+) -> Result<(Vec<f64>, Vec<usize>, Vec<[f64; 3]>), Error> {
     let mut infills = Vec::new();
     let mut rows = Vec::new();
     let mut k = Vec::new();
@@ -110,7 +112,7 @@ fn shared_levels(case: &LegCase) -> Result<(Vec<f64>, Vec<usize>, Vec<[f64; 3]>)
 /// The deflection basis along the cycle (control instants of `grid`): `δχ(t) = Σ_j u_j(t) / k_j`
 /// with `u_j = (J_jᵀ F) J_j`, `J_j` the j-th column of the position Jacobian, `F` the study's
 /// end-point force: `δχ = J K⁻¹ Jᵀ F` for a diagonal joint stiffness `K` (seed001.eq21).
-fn deflection_basis(case: &LegCase, grid: &Grid) -> Result<Vec<[[f64; 3]; 3]>, Error> {
+pub(super) fn deflection_basis(case: &LegCase, grid: &Grid) -> Result<Vec<[[f64; 3]; 3]>, Error> {
     let o = &case.optimize;
     let f = [o.force[0].si(), o.force[1].si(), o.force[2].si()];
     let n = case.chain.dof();
@@ -133,7 +135,7 @@ fn deflection_basis(case: &LegCase, grid: &Grid) -> Result<Vec<[[f64; 3]; 3]>, E
 
 /// The largest end-point deflection along any base axis over the cycle (m) for joint stiffness
 /// `k` (N·m/rad), from the basis `u` of [`deflection_basis`] (seed001.eq21).
-fn max_deflection(u: &[[[f64; 3]; 3]], k: &[f64; 3]) -> f64 {
+pub(super) fn max_deflection(u: &[[[f64; 3]; 3]], k: &[f64; 3]) -> f64 {
     let inv = [1.0 / k[0], 1.0 / k[1], 1.0 / k[2]];
     let mut m = 0.0_f64;
     for uk in u {
@@ -148,7 +150,7 @@ fn max_deflection(u: &[[[f64; 3]; 3]], k: &[f64; 3]) -> f64 {
 /// The largest relative excess of the desired trajectory over the chain's joint limits
 /// (position as a share of the joint's range, velocity and acceleration relative to the
 /// limit; 0 if within; seed001.table2).
-fn trajectory_excess(case: &LegCase, grid: &Grid) -> Result<f64, Error> {
+pub(super) fn trajectory_excess(case: &LegCase, grid: &Grid) -> Result<f64, Error> {
     let limits: Vec<_> = case.chain.joints().iter().map(|j| j.limits).collect();
     Ok(case
         .trajectory

@@ -11,8 +11,8 @@ use crate::optimize::pso::Pso;
 use crate::study::StudySource;
 use crate::study::error::Error;
 use crate::units::{
-    Angle, BackEmfConstant, Charge, Force, Inductance, Inertia, Length, Ratio, Resistance, Time,
-    Torque, TorqueConstant, Voltage,
+    Angle, BackEmfConstant, Charge, Current, Force, Inductance, Inertia, Length, Ratio, Resistance,
+    Time, Torque, TorqueConstant, Voltage,
 };
 
 /// The embedded default: seed 001's case on `builtin:prosthesis3`.
@@ -69,6 +69,9 @@ pub struct MotorSpec {
     /// Peak torque at the motor shaft (N·m).
     #[serde(default)]
     pub peak_torque: Option<Torque>,
+    /// No-load current (A): the drive space's Coulomb friction `Kt I0` at the motor shaft.
+    #[serde(default)]
+    pub no_load_current: Option<Current>,
 }
 
 /// `[gearbox]`.
@@ -262,6 +265,84 @@ pub struct OptimizeSpec {
     /// Override the preset's generations.
     #[serde(default)]
     pub generations: Option<usize>,
+    /// The design space `leg optimize` searches (default [`DesignSpace::Drive`]).
+    #[serde(default)]
+    pub space: DesignSpace,
+    /// Drive space: the gear ratios offered to every joint (motor speed / joint speed, each
+    /// > 1; default [`DEFAULT_RATIOS`]).
+    #[serde(default = "default_ratios")]
+    pub ratios: Vec<f64>,
+    /// Drive space: the motors offered to every joint, preset or catalog names
+    /// (`limbkit motor list`; default [`DEFAULT_MOTORS`]). The one named like `[motor].preset`
+    /// carries the `[motor]` overrides.
+    #[serde(default = "default_motors")]
+    pub motors: Vec<String>,
+    /// Drive space: the swarm size (default: the preset's or `particles`).
+    #[serde(default)]
+    pub drive_particles: Option<usize>,
+    /// Drive space: the generations (default: the preset's or `generations`).
+    #[serde(default)]
+    pub drive_generations: Option<usize>,
+}
+
+/// The design space of `leg optimize`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DesignSpace {
+    /// The two infill levels, a gear ratio per joint and a motor per joint.
+    #[default]
+    Drive,
+    /// Seed 001's problem: the two infill levels only (the study's one motor and ratio).
+    Paper,
+}
+
+impl DesignSpace {
+    /// The names, as the study file and `--space` spell them.
+    pub const NAMES: [&'static str; 2] = ["drive", "paper"];
+
+    /// The space's name.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            DesignSpace::Drive => Self::NAMES[0],
+            DesignSpace::Paper => Self::NAMES[1],
+        }
+    }
+}
+
+impl std::str::FromStr for DesignSpace {
+    type Err = InvalidInput;
+
+    /// `drive` or `paper`.
+    ///
+    /// # Errors
+    /// [`InvalidInput`] for the field `space`.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "drive" => Ok(DesignSpace::Drive),
+            "paper" => Ok(DesignSpace::Paper),
+            _ => Err(InvalidInput::new("space", s, "expected drive or paper")),
+        }
+    }
+}
+
+/// The gear ratios of the drive space unless `[optimize] ratios` is given (motor speed /
+/// joint speed).
+pub const DEFAULT_RATIOS: [f64; 8] = [5.0, 7.5, 10.0, 15.0, 20.0, 30.0, 40.0, 60.0];
+
+/// The motors of the drive space unless `[optimize] motors` is given.
+pub const DEFAULT_MOTORS: [&str; 4] = [
+    "ege_kucuk_2023",
+    "maxon_ec45flat_50w_24v",
+    "maxon_ec45flat_70w_24v",
+    "maxon_ec4pole30_305013",
+];
+
+fn default_ratios() -> Vec<f64> {
+    DEFAULT_RATIOS.to_vec()
+}
+
+fn default_motors() -> Vec<String> {
+    DEFAULT_MOTORS.iter().map(|s| s.to_string()).collect()
 }
 
 /// `[battery]`.
@@ -365,6 +446,22 @@ impl OptimizeSpec {
             b = b.particles(p);
         }
         if let Some(g) = self.generations {
+            b = b.generations(g);
+        }
+        Ok(b.build()?)
+    }
+
+    /// The PSO of the drive space: [`OptimizeSpec::pso`] with `drive_particles` and
+    /// `drive_generations` where given.
+    ///
+    /// # Errors
+    /// As [`OptimizeSpec::pso`].
+    pub fn drive_pso(&self) -> Result<Pso, Error> {
+        let mut b = self.pso()?.to_builder();
+        if let Some(p) = self.drive_particles {
+            b = b.particles(p);
+        }
+        if let Some(g) = self.drive_generations {
             b = b.generations(g);
         }
         Ok(b.build()?)

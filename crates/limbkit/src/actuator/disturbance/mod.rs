@@ -30,6 +30,8 @@
 //! engine instead. Both paths give the same numbers to round-off (tested against the plain
 //! RNEA-calling reference [`super::sim::simulate_reference`]).
 
+pub mod drive;
+
 use std::borrow::Cow;
 
 use rayon::prelude::*;
@@ -67,6 +69,16 @@ struct JointSuperposition {
     gr: Vec<f64>,
     /// `Σ w ωᵃ iᵇ`.
     ge: Vec<f64>,
+}
+
+/// One joint's figures in the certified linear regime ([`LoadDisturbanceModel::linear_joint`]).
+#[derive(Debug, Clone, Copy)]
+struct Linear {
+    energy_j: f64,
+    resistive_j: f64,
+    emf_j: f64,
+    emax: f64,
+    exact: bool,
 }
 
 /// How one joint of a design was evaluated.
@@ -116,6 +128,12 @@ pub struct LoadDisturbanceModel {
     maps: Vec<Rk4Map>,
     /// `θ_d(t_k)` per joint, k = 0..=N.
     theta: Vec<Vec<f64>>,
+    /// `θ̇_d(t_k)` per joint, k = 0..=N (rad/s).
+    qd: Vec<Vec<f64>>,
+    /// `θ̈_d(t_k)` per joint, k = 0..=N (rad/s²).
+    qdd: Vec<Vec<f64>>,
+    /// `θ̇_d` at every stage point, `qd_stage[idx * n + j]` (rad/s).
+    qd_stage: Vec<f64>,
     /// Mass-independent feed-forward per joint, k = 0..N−1 (V).
     ff0: Vec<Vec<f64>>,
     /// Per-link torque split at every stage point: `basis[(idx * n + j) * n + i]` (N·m).
@@ -148,16 +166,22 @@ impl LoadDisturbanceModel {
         let mut basis = vec![0.0; npts * n * n];
         let nsub2 = 2 * grid.substeps;
         let mut theta = vec![vec![0.0; grid.steps + 1]; n];
+        let mut qd_k = vec![vec![0.0; grid.steps + 1]; n];
+        let mut qd_stage = vec![0.0; npts * n];
+        let mut qdd_k = vec![vec![0.0; grid.steps + 1]; n];
         let mut ff0 = vec![vec![0.0; grid.steps]; n];
         for idx in 0..npts {
             trajectory.eval_into(grid.stage_time(idx), &mut q, &mut qd, &mut qdd);
             chain
                 .torque_by_link_into(&q, &qd, &qdd, &mut basis[idx * n * n..(idx + 1) * n * n])
                 .map_err(|e| param("chain", chain.name(), &e.to_string()))?;
+            qd_stage[idx * n..(idx + 1) * n].copy_from_slice(&qd);
             if idx % nsub2 == 0 {
                 let k = idx / nsub2;
                 for j in 0..n {
                     theta[j][k] = q[j];
+                    qd_k[j][k] = qd[j];
+                    qdd_k[j][k] = qdd[j];
                     if k < grid.steps {
                         ff0[j][k] =
                             feedforward_ld(settings.feedforward, &drives[j], qd[j], qdd[j], 0.0);
@@ -184,6 +208,9 @@ impl LoadDisturbanceModel {
             drives: drives.to_vec(),
             maps,
             theta,
+            qd: qd_k,
+            qdd: qdd_k,
+            qd_stage,
             ff0,
             basis,
             sup: vec![None; n],
@@ -192,7 +219,13 @@ impl LoadDisturbanceModel {
         if settings.regeneration == Regeneration::Credited {
             for j in 0..n {
                 if model.rho[j] <= STABLE_RADIUS {
-                    model.sup[j] = model.superpose(j);
+                    model.sup[j] = model.superpose_with(
+                        j,
+                        &model.drives[j],
+                        &model.maps[j],
+                        &model.ff0[j],
+                        &[],
+                    );
                 }
             }
         }
@@ -360,13 +393,20 @@ impl LoadDisturbanceModel {
         }
     }
 
-    /// The `n + 1` unclamped responses of joint `j` (module documentation); `None` if they
+    /// The `n + 1` unclamped responses of joint `j` under drive `d` (its RK4 map `map`, its
+    /// mass-independent feed-forward `ff0`, a mass-independent load `extra` at every stage
+    /// point in the reference response, none if empty; module documentation); `None` if they
     /// are not finite (unstable loop).
-    fn superpose(&self, j: usize) -> Option<JointSuperposition> {
+    fn superpose_with(
+        &self,
+        j: usize,
+        d: &DriveSpec,
+        map: &Rk4Map,
+        ff0: &[f64],
+        extra: &[f64],
+    ) -> Option<JointSuperposition> {
         let n = self.n;
         let na = n + 1;
-        let d = &self.drives[j];
-        let map = &self.maps[j];
         let m = &d.motor;
         let gb = d.gearbox.ratio;
         let g = &d.gains;
@@ -417,7 +457,7 @@ impl LoadDisturbanceModel {
                 };
                 sum[a] += e;
                 let ff = if a == 0 {
-                    self.ff0[j][k]
+                    ff0[k]
                 } else if model_ff {
                     // The Model feed-forward's load term, linear in link a's load.
                     m.resistance_ohm * self.basis[(base * n + j) * n + (a - 1)]
@@ -437,7 +477,11 @@ impl LoadDisturbanceModel {
                 let idx = base + 2 * s;
                 let w = if s == 0 { 0.5 } else { 1.0 };
                 gram(&mut out, &x, &v, w);
-                loads[0] = [0.0; 3];
+                loads[0] = if extra.is_empty() {
+                    [0.0; 3]
+                } else {
+                    [extra[idx], extra[idx + 1], extra[idx + 2]]
+                };
                 for (i, l) in loads[1..].iter_mut().enumerate() {
                     let bij = |p: usize| self.basis[(p * n + j) * n + i];
                     *l = [bij(idx), bij(idx + 1), bij(idx + 2)];
@@ -718,61 +762,26 @@ impl LoadDisturbanceModel {
             total_energy_j: None,
         };
         let mut diverged = false;
-        let h = self.grid.h();
         for j in 0..n {
-            let d = &self.drives[j];
-            let vlim = d.motor.supply_voltage_v * (1.0 - MARGIN);
-            let linear = self.sup[j].as_ref().filter(|sp| {
-                if force_stepped {
-                    return false;
-                }
-                let bound: f64 = (0..na).map(|a| st[a].abs() * sp.umax[a]).sum();
-                bound <= vlim
-                    || (0..self.grid.steps).all(|k| {
-                        let u = &sp.u[k * na..(k + 1) * na];
-                        let mut v = 0.0;
-                        for a in 0..na {
-                            v += st[a] * u[a];
-                        }
-                        v.abs() <= vlim
-                    })
-            });
+            let linear = if force_stepped {
+                None
+            } else {
+                self.sup[j]
+                    .as_ref()
+                    .and_then(|sp| self.linear_joint(sp, &self.drives[j], st, tracking))
+            };
             match linear {
-                Some(sp) => {
-                    let form = |g: &[f64]| {
-                        let mut acc = 0.0;
-                        for a in 0..na {
-                            let mut r = 0.0;
-                            for b in 0..na {
-                                r += g[a * na + b] * st[b];
-                            }
-                            acc += st[a] * r;
-                        }
-                        acc
-                    };
-                    let et = h * form(&sp.gt);
-                    let er = h * d.motor.resistance_ohm * form(&sp.gr);
-                    let ee = h * d.motor.back_emf_constant_v_s_per_rad * form(&sp.ge);
-                    out.energy_j[j] = et;
-                    out.resistive_j[j] = er;
-                    out.emf_j[j] = ee;
-                    out.inductive_j[j] = et - er - ee;
-                    let ebound: f64 = (0..na).map(|a| st[a].abs() * sp.emax[a]).sum();
-                    let tol = self.settings.tracking_tolerance_rad;
-                    let emax = if tracking || ebound > tol.min(self.settings.divergence_limit_rad) {
-                        exact_emax(sp, st, self.grid.steps).min(ebound)
-                    } else {
-                        out.tracking_exact[j] = false;
-                        ebound
-                    };
-                    if emax > self.settings.divergence_limit_rad {
-                        // The stepped engine stops there: use it for the exact outcome.
-                        diverged |= self.stepped_into(j, scale, &mut out)?;
-                    } else {
-                        out.max_tracking_error_rad[j] = emax;
-                    }
+                Some(l) if l.emax <= self.settings.divergence_limit_rad => {
+                    out.energy_j[j] = l.energy_j;
+                    out.resistive_j[j] = l.resistive_j;
+                    out.emf_j[j] = l.emf_j;
+                    out.inductive_j[j] = l.energy_j - l.resistive_j - l.emf_j;
+                    out.max_tracking_error_rad[j] = l.emax;
+                    out.tracking_exact[j] = l.exact;
                 }
-                None => {
+                // Beyond the divergence limit the stepped engine stops: use it for the exact
+                // outcome, as where the linear regime is not certified.
+                _ => {
                     diverged |= self.stepped_into(j, scale, &mut out)?;
                 }
             }
@@ -788,6 +797,61 @@ impl LoadDisturbanceModel {
             out.total_energy_j = Some(out.energy_j[..n].iter().sum());
         }
         Ok(out)
+    }
+
+    /// Joint figures by superposition for the extended scales `st = (1, s_1, …, s_n)` under
+    /// drive `d` with responses `sp`, or `None` if the linear regime is not certified (some
+    /// PID output may reach the voltage limit; module documentation). With `tracking = false`
+    /// the tracking error is the bound `Σ_a |s̃_a| max_k |eᵃ_k|` while that is below the
+    /// tracking tolerance and the divergence limit.
+    fn linear_joint(
+        &self,
+        sp: &JointSuperposition,
+        d: &DriveSpec,
+        st: &[f64],
+        tracking: bool,
+    ) -> Option<Linear> {
+        let na = st.len();
+        let vlim = d.motor.supply_voltage_v * (1.0 - MARGIN);
+        let bound: f64 = (0..na).map(|a| st[a].abs() * sp.umax[a]).sum();
+        let certified = bound <= vlim
+            || (0..self.grid.steps).all(|k| {
+                let u = &sp.u[k * na..(k + 1) * na];
+                let mut v = 0.0;
+                for a in 0..na {
+                    v += st[a] * u[a];
+                }
+                v.abs() <= vlim
+            });
+        if !certified {
+            return None;
+        }
+        let form = |g: &[f64]| {
+            let mut acc = 0.0;
+            for a in 0..na {
+                let mut r = 0.0;
+                for b in 0..na {
+                    r += g[a * na + b] * st[b];
+                }
+                acc += st[a] * r;
+            }
+            acc
+        };
+        let h = self.grid.h();
+        let ebound: f64 = (0..na).map(|a| st[a].abs() * sp.emax[a]).sum();
+        let tol = self.settings.tracking_tolerance_rad;
+        let (emax, exact) = if tracking || ebound > tol.min(self.settings.divergence_limit_rad) {
+            (exact_emax(sp, st, self.grid.steps).min(ebound), true)
+        } else {
+            (ebound, false)
+        };
+        Some(Linear {
+            energy_j: h * form(&sp.gt),
+            resistive_j: h * d.motor.resistance_ohm * form(&sp.gr),
+            emf_j: h * d.motor.back_emf_constant_v_s_per_rad * form(&sp.ge),
+            emax,
+            exact,
+        })
     }
 
     /// Joint `j` by the stepped engine into `out`; returns `true` if it diverged.
