@@ -212,6 +212,8 @@ fn optimize_json_and_outputs() {
     let o = limbkit(&[
         "leg",
         "optimize",
+        "--space",
+        "paper",
         "--format",
         "json",
         "--out",
@@ -252,9 +254,89 @@ fn optimize_json_and_outputs() {
         assert!(dir.join(f).is_file(), "{f}");
     }
     let _ = std::fs::remove_dir_all(&dir);
-    let o = limbkit(&["leg", "optimize", "--quiet"]);
+    let o = limbkit(&["leg", "optimize", "--quiet", "--space", "paper"]);
     assert!(o.status.success());
     assert!(stdout(&o).contains("Table 6"));
+    // The paper's problem says plainly how many designs are feasible and what excludes the rest.
+    assert!(
+        stdout(&o).contains("1 of the 676 designs is feasible (50/50 % grid); the other 675 are excluded by: torque joint 1 (675 designs, 675 by it alone)."),
+        "{}",
+        stdout(&o)
+    );
+}
+
+#[test]
+fn optimize_drive_space_by_default() {
+    let dir = tmp("opt-drive");
+    let o = limbkit(&[
+        "leg",
+        "optimize",
+        "--format",
+        "json",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = parse_json(&o);
+    assert_eq!(v["space"], "drive");
+    assert_eq!(v["oracle"]["designs"], 676 * 32 * 32 * 32);
+    let joints = v["optimum"]["joints"].as_array().unwrap();
+    assert_eq!(joints.len(), 3);
+    assert!(joints.iter().any(|j| j["ratio_interior"] == true), "{v}");
+    assert!(v["pso_found"].as_u64().unwrap() >= 1);
+    for f in [
+        "summary.json",
+        "optimum.csv",
+        "repeats.csv",
+        "convergence.csv",
+    ] {
+        assert!(dir.join(f).is_file(), "{f}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = limbkit(&["leg", "optimize", "--quiet"]);
+    assert!(o.status.success());
+    let out = stdout(&o);
+    assert!(out.contains("drive space: exhaustive optimum"), "{out}");
+    assert!(out.contains("strictly inside the range"), "{out}");
+    assert!(out.contains("found the oracle's optimum"), "{out}");
+}
+
+#[test]
+fn bad_drive_motor_exits_2_naming_the_entry() {
+    let motors = "motors = [\"ege_kucuk_2023\", \"maxon_ec45flat_50w_24v\", \"maxon_ec45flat_70w_24v\", \"maxon_ec4pole30_305013\"]";
+    for (name, to, want) in [
+        (
+            "unknown-drive-motor",
+            "motors = [\"ege_kucuk_2023\", \"no_such_motor\"]",
+            "optimize.motors[1]",
+        ),
+        (
+            "drive-motor-without-inductance",
+            "motors = [\"dephy_actpack41_direct_drive\"]",
+            "optimize.motors[0]",
+        ),
+    ] {
+        let p = study_file(name, motors, to);
+        let o = limbkit(&["leg", "optimize", p.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(2), "{name}: {}", stderr(&o));
+        assert!(stderr(&o).contains(want), "{name}: {}", stderr(&o));
+    }
+    // The preset without the study's assumed rating: the missing field is named.
+    let p = study_file(
+        "preset-without-rating",
+        "continuous_torque = \"134 mN m\"\n",
+        "",
+    );
+    let o = limbkit(&["leg", "optimize", p.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("optimize.motors[0]")
+            && stderr(&o).contains("has no continuous_torque"),
+        "{}",
+        stderr(&o)
+    );
+    let o = limbkit(&["leg", "optimize", "--space", "hybrid"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
 
 #[test]
@@ -319,7 +401,15 @@ fn study_with_relative_table_files() {
         .replace("patterns = [\"grid\"]", "patterns = [\"pla\"]");
     let p = dir.join("study.toml");
     std::fs::write(&p, text).unwrap();
-    let o = limbkit(&["leg", "optimize", p.to_str().unwrap(), "--format", "json"]);
+    let o = limbkit(&[
+        "leg",
+        "optimize",
+        p.to_str().unwrap(),
+        "--space",
+        "paper",
+        "--format",
+        "json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v = parse_json(&o);
     assert_eq!(

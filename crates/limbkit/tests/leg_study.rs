@@ -391,3 +391,174 @@ fn tune_is_deterministic_on_one_or_two_threads() {
         assert!((g.kd_v_s_per_rad - t.kd_v_s_per_rad).abs() <= 1e-12 * t.kd_v_s_per_rad);
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// The drive design space (issue 14 item 4).
+
+use limbkit::actuator::LoadDisturbanceModel;
+use limbkit::optimize::Exhaustive;
+use limbkit::study::leg::DriveProblem;
+
+/// Four infill rows (the 40 % row too weak for the deflection limit), ratios 5 and 60, two
+/// motors: 16 infill pairs × 4³ drive options = 1024 designs.
+fn small_drive_case() -> LegCase {
+    let text = leg::DEFAULT_STUDY
+        .replace(
+            "masses = \"builtin:ege_kucuk_2023_table3\"",
+            "masses = \"masses.csv\"",
+        )
+        .replace(
+            "stiffness = \"builtin:ege_kucuk_2023_table4\"",
+            "stiffness = \"k.csv\"",
+        )
+        .replace("pattern = \"grid\"", "pattern = \"pla\"")
+        .replace("patterns = [\"grid\"]", "patterns = [\"pla\"]")
+        .replace("ratios = [5, 7.5, 10, 15, 20, 30, 40, 60]", "ratios = [5, 60]")
+        .replace(
+            "motors = [\"ege_kucuk_2023\", \"maxon_ec45flat_50w_24v\", \"maxon_ec45flat_70w_24v\", \"maxon_ec4pole30_305013\"]",
+            "motors = [\"ege_kucuk_2023\", \"maxon_ec4pole30_305013\"]",
+        );
+    assert!(text.contains("ratios = [5, 60]") && text.contains("maxon_ec4pole30_305013\"]"));
+    let mut files = std::collections::BTreeMap::new();
+    files.insert(
+        "masses.csv".to_string(),
+        "infill_pct,m1_pla_g,m3_pla_g\n40,2800,1000\n50,2871,1041\n60,2910,1080\n70,3000,1150\n"
+            .to_string(),
+    );
+    files.insert(
+        "k.csv".to_string(),
+        "infill_pct,k_theta1_n_m_per_rad,k_theta2_n_m_per_rad,k_theta3_n_m_per_rad\n40,15000,15000,15000\n50,100000,100000,100000\n60,107875,107875,107875\n70,120000,120000,120000\n"
+            .to_string(),
+    );
+    let src = StudySource::new("small.toml", &text);
+    leg::load(&src).unwrap().prepare(&files).unwrap()
+}
+
+fn model_of(case: &LegCase) -> LoadDisturbanceModel {
+    LoadDisturbanceModel::new(&case.chain, &case.trajectory, &case.drives, &case.settings).unwrap()
+}
+
+#[test]
+fn drive_oracle_equals_brute_force_over_the_full_product() {
+    let case = small_drive_case();
+    let model = model_of(&case);
+    let p = DriveProblem::new(&case, &model).unwrap();
+    let oracle = p.oracle();
+    // Brute force: every design of the Cartesian product evaluated from the model, no table,
+    // no per-joint decomposition.
+    let direct = p.direct();
+    let brute = Exhaustive::default()
+        .run(&direct, Control::default())
+        .unwrap();
+    assert_eq!(brute.points, 1024);
+    assert_eq!(oracle.designs, brute.points);
+    // The space is neither trivial nor empty.
+    assert!(brute.feasible_points > 0 && brute.feasible_points < brute.points / 2);
+    assert_eq!(oracle.feasible_designs, brute.feasible_points);
+    assert!(brute.feasible);
+    assert_eq!(oracle.best_x.as_deref(), Some(&brute.best_x[..]));
+    assert_eq!(
+        oracle.best_energy_j.unwrap().to_bits(),
+        brute.best_value.to_bits()
+    );
+    // The tabulated problem (what the PSO reads) gives every design's value bit for bit.
+    let table = Exhaustive::default().run(&p, Control::default()).unwrap();
+    for (a, b) in table.values.iter().zip(&brute.values) {
+        assert_eq!(a.to_bits(), b.to_bits());
+    }
+    for (a, b) in table.violations.iter().zip(&brute.violations) {
+        assert_eq!(a.to_bits(), b.to_bits());
+    }
+}
+
+#[test]
+fn drive_peak_torque_by_hand() {
+    // Design 50/50 % (2871 g, 1041 g), joint 1, 60:1, maxon EC-4pole 30 305013: datasheet
+    // Jm = 33.3 g cm², Kt = 13.6 mN m/A, I0 = 728 mA, stall torque 3220 mN m; η = 1.
+    let case = small_drive_case();
+    let model = model_of(&case);
+    let p = DriveProblem::new(&case, &model).unwrap();
+    let (la, lb, o) = (1, 1, 3); // o = ratio index 1 × 2 motors + motor index 1
+    assert_eq!(p.drive(0, o).gearbox.ratio, 60.0);
+    let f = p.figures(0, la, lb, o);
+    let (jm, kt, i0, n) = (33.3e-7, 13.6e-3, 0.728, 60.0);
+    // Independently: the chain's RNEA on a mass-scaled copy along the 1 ms samples.
+    let c = Chain::builtin("prosthesis3")
+        .unwrap()
+        .with_mass_scale(&[2.871 / 2.91, 1.041 / 1.08, 1.041 / 1.08])
+        .unwrap();
+    let mut s = Trajectory::seed001_table2().sample(1e-3).unwrap();
+    c.torques_along(&mut s).unwrap();
+    let tau = s.tau.as_ref().unwrap();
+    let mut peak = 0.0_f64;
+    for ((t, qd), qdd) in tau.iter().zip(&s.qd).zip(&s.qdd) {
+        let w = qd[0];
+        let fr = if w == 0.0 { 0.0 } else { kt * i0 * w.signum() };
+        peak = peak.max((t[0] / n + jm * n * qdd[0] + fr).abs());
+    }
+    assert!(
+        (f.peak_motor_torque_nm - peak).abs() < 1e-9 * peak,
+        "{} vs {peak}",
+        f.peak_motor_torque_nm
+    );
+    assert!((f.g[0] - (peak / 3.22 - 1.0)).abs() < 1e-9);
+    // The same bound at 5:1 exceeds the EC-4pole's RMS rating (7.58 A × 13.6/13.6): joint 1
+    // needs ~7 N m, 1.4 N m at the motor, ~100 A peak.
+    assert!(!p.figures(0, la, lb, 1).feasible());
+}
+
+#[test]
+fn default_drive_space_has_an_interior_optimum_and_pso_finds_it() {
+    let case = default_case();
+    let o = case.optimize_drive(Control::default()).unwrap();
+    let d = o.optimum.as_ref().unwrap();
+    assert!(d.feasible);
+    assert!(d.joints.iter().any(|j| j.ratio_interior), "{}", o.interior);
+    assert!(o.interior.contains("(interior)"), "{}", o.interior);
+    // PSO repeats that found it carry exactly the oracle's energy; the others are worse.
+    let e = o.oracle.best_energy_j.unwrap();
+    assert!(o.pso_found >= 1, "{}", o.pso_sentence());
+    for r in &o.repeats {
+        let re = r.design.energy_j.unwrap();
+        if r.found_optimum {
+            assert_eq!(re.to_bits(), e.to_bits());
+        } else if r.design.feasible {
+            assert!(re > e && r.gap_j.unwrap() > 0.0);
+        }
+    }
+    // The superposition table against the stepped closed loop at the optimum.
+    let stepped = o.optimum_stepped_energy_j.unwrap();
+    assert!((stepped - e).abs() < 1e-9 * e, "{stepped} vs {e}");
+    assert!(o.pso_sentence().contains(&format!("{} of 10", o.pso_found)));
+}
+
+#[test]
+fn drive_optimization_same_on_one_and_two_threads() {
+    let case = default_case();
+    let run = |n: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+            .install(|| case.optimize_drive(Control::default()).unwrap())
+    };
+    let (a, b) = (run(1), run(2));
+    assert_eq!(a.oracle, b.oracle);
+    assert_eq!(a.repeats, b.repeats);
+    for (x, y) in a.details.runs.iter().zip(&b.details.runs) {
+        assert_eq!(x.best_x, y.best_x);
+        assert_eq!(x.best_value.to_bits(), y.best_value.to_bits());
+    }
+    assert_eq!(a.optimum, b.optimum);
+}
+
+#[test]
+fn paper_space_says_how_many_designs_are_feasible_and_why() {
+    let o = default_case().optimize(Control::default()).unwrap();
+    let s = o.feasibility_sentence();
+    assert!(
+        s.starts_with("1 of the 676 designs is feasible (50/50 % grid); the other 675 are excluded by: torque joint 1 (675 designs, 675 by it alone). The feasible design, the lightest, uses 99."),
+        "{s}"
+    );
+    assert!(s.ends_with("% of its torque joint 1 limit."), "{s}");
+}

@@ -15,13 +15,23 @@
 //! modelled). The term does not depend on the masses, so it joins the reference response of the
 //! superposition and the model stays exact (limbkit.leg.drive_friction).
 
-use super::{JointSuperposition, LoadDisturbanceModel};
+use super::{JointSuperposition, LoadDisturbanceModel, MARGIN, exact_emax};
 use crate::actuator::error::{ActuatorError, param};
 use crate::actuator::power::{EnergyParts, Regeneration};
 use crate::actuator::sim::{
     ActuatorResult, DriveSpec, Feedforward, JointReference, Rk4Map, STABLE_RADIUS, feedforward_ld,
     loop_spectral_radius, run_joint,
 };
+
+/// One joint's figures in the certified linear regime ([`LoadDisturbanceModel::linear_joint`]).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Linear {
+    pub(super) energy_j: f64,
+    pub(super) resistive_j: f64,
+    pub(super) emf_j: f64,
+    pub(super) emax: f64,
+    pub(super) exact: bool,
+}
 
 /// Joint `joint` of a model under `drive`: its RK4 map, the spectral radius of its unclamped
 /// loop and (stable loop, credited regeneration) its superposition responses.
@@ -86,6 +96,61 @@ pub struct JointEnergy {
 }
 
 impl LoadDisturbanceModel {
+    /// Joint figures by superposition for the extended scales `st = (1, s_1, …, s_n)` under
+    /// drive `d` with responses `sp`, or `None` if the linear regime is not certified (some
+    /// PID output may reach the voltage limit; module documentation). With `tracking = false`
+    /// the tracking error is the bound `Σ_a |s̃_a| max_k |eᵃ_k|` while that is below the
+    /// tracking tolerance and the divergence limit.
+    pub(super) fn linear_joint(
+        &self,
+        sp: &JointSuperposition,
+        d: &DriveSpec,
+        st: &[f64],
+        tracking: bool,
+    ) -> Option<Linear> {
+        let na = st.len();
+        let vlim = d.motor.supply_voltage_v * (1.0 - MARGIN);
+        let bound: f64 = (0..na).map(|a| st[a].abs() * sp.umax[a]).sum();
+        let certified = bound <= vlim
+            || (0..self.grid.steps).all(|k| {
+                let u = &sp.u[k * na..(k + 1) * na];
+                let mut v = 0.0;
+                for a in 0..na {
+                    v += st[a] * u[a];
+                }
+                v.abs() <= vlim
+            });
+        if !certified {
+            return None;
+        }
+        let form = |g: &[f64]| {
+            let mut acc = 0.0;
+            for a in 0..na {
+                let mut r = 0.0;
+                for b in 0..na {
+                    r += g[a * na + b] * st[b];
+                }
+                acc += st[a] * r;
+            }
+            acc
+        };
+        let h = self.grid.h();
+        let ebound: f64 = (0..na).map(|a| st[a].abs() * sp.emax[a]).sum();
+        let tol = self.settings.tracking_tolerance_rad;
+        let (emax, exact) = if tracking || ebound > tol.min(self.settings.divergence_limit_rad) {
+            (exact_emax(sp, st, self.grid.steps).min(ebound), true)
+        } else {
+            (ebound, false)
+        };
+        Some(Linear {
+            energy_j: h * form(&sp.gt),
+            resistive_j: h * d.motor.resistance_ohm * form(&sp.gr),
+            emf_j: h * d.motor.back_emf_constant_v_s_per_rad * form(&sp.ge),
+            emax,
+            exact,
+        })
+    }
+
     /// Joint `j` under `drive` in place of its own, with Coulomb friction `friction_n_m` at
     /// the motor shaft (N·m, ≥ 0; module documentation).
     ///

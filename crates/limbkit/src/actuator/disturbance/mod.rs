@@ -71,16 +71,6 @@ struct JointSuperposition {
     ge: Vec<f64>,
 }
 
-/// One joint's figures in the certified linear regime ([`LoadDisturbanceModel::linear_joint`]).
-#[derive(Debug, Clone, Copy)]
-struct Linear {
-    energy_j: f64,
-    resistive_j: f64,
-    emf_j: f64,
-    emax: f64,
-    exact: bool,
-}
-
 /// How one joint of a design was evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -397,6 +387,7 @@ impl LoadDisturbanceModel {
     /// mass-independent feed-forward `ff0`, a mass-independent load `extra` at every stage
     /// point in the reference response, none if empty; module documentation); `None` if they
     /// are not finite (unstable loop).
+    #[allow(clippy::needless_range_loop)] // k indexes the references, the loads and the outputs
     fn superpose_with(
         &self,
         j: usize,
@@ -797,61 +788,6 @@ impl LoadDisturbanceModel {
             out.total_energy_j = Some(out.energy_j[..n].iter().sum());
         }
         Ok(out)
-    }
-
-    /// Joint figures by superposition for the extended scales `st = (1, s_1, …, s_n)` under
-    /// drive `d` with responses `sp`, or `None` if the linear regime is not certified (some
-    /// PID output may reach the voltage limit; module documentation). With `tracking = false`
-    /// the tracking error is the bound `Σ_a |s̃_a| max_k |eᵃ_k|` while that is below the
-    /// tracking tolerance and the divergence limit.
-    fn linear_joint(
-        &self,
-        sp: &JointSuperposition,
-        d: &DriveSpec,
-        st: &[f64],
-        tracking: bool,
-    ) -> Option<Linear> {
-        let na = st.len();
-        let vlim = d.motor.supply_voltage_v * (1.0 - MARGIN);
-        let bound: f64 = (0..na).map(|a| st[a].abs() * sp.umax[a]).sum();
-        let certified = bound <= vlim
-            || (0..self.grid.steps).all(|k| {
-                let u = &sp.u[k * na..(k + 1) * na];
-                let mut v = 0.0;
-                for a in 0..na {
-                    v += st[a] * u[a];
-                }
-                v.abs() <= vlim
-            });
-        if !certified {
-            return None;
-        }
-        let form = |g: &[f64]| {
-            let mut acc = 0.0;
-            for a in 0..na {
-                let mut r = 0.0;
-                for b in 0..na {
-                    r += g[a * na + b] * st[b];
-                }
-                acc += st[a] * r;
-            }
-            acc
-        };
-        let h = self.grid.h();
-        let ebound: f64 = (0..na).map(|a| st[a].abs() * sp.emax[a]).sum();
-        let tol = self.settings.tracking_tolerance_rad;
-        let (emax, exact) = if tracking || ebound > tol.min(self.settings.divergence_limit_rad) {
-            (exact_emax(sp, st, self.grid.steps).min(ebound), true)
-        } else {
-            (ebound, false)
-        };
-        Some(Linear {
-            energy_j: h * form(&sp.gt),
-            resistive_j: h * d.motor.resistance_ohm * form(&sp.gr),
-            emf_j: h * d.motor.back_emf_constant_v_s_per_rad * form(&sp.ge),
-            emax,
-            exact,
-        })
     }
 
     /// Joint `j` by the stepped engine into `out`; returns `true` if it diverged.

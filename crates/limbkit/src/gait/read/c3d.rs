@@ -722,7 +722,8 @@ mod tests {
         let word = |b: &mut Vec<u8>, w: usize, v: u16| {
             b[2 * (w - 1)..2 * w].copy_from_slice(&v.to_le_bytes());
         };
-        let cases: Vec<(Box<dyn Fn(&mut Vec<u8>)>, &str)> = vec![
+        type Edit = Box<dyn Fn(&mut Vec<u8>)>;
+        let cases: Vec<(Edit, &str)> = vec![
             (
                 Box::new(|b| b[20..24].copy_from_slice(&0f32.to_le_bytes())),
                 "frame rate",

@@ -38,7 +38,7 @@
 //! (joint, masses, ratio, motor) once (a joint only loaded by links 2–3 once per links 2–3
 //! infill), and [`DriveProblem::oracle`] takes per infill pair each joint's best feasible
 //! option: the minimum of the full Cartesian product, because floating-point addition is
-//! monotone. The PSO's objective reads the same table.
+//! monotone (limbkit.leg.drive_oracle). The PSO's objective reads the same table.
 
 use rayon::prelude::*;
 use serde::Serialize;

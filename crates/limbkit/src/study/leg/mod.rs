@@ -29,6 +29,9 @@
 //!   along `+x0`, the printed "z" is the knee axis, a contradiction ERRATA.md records);
 //! * the simulation does not diverge.
 //!
+//! These are the constraints of `--space paper`; the default drive space adds a gear ratio and
+//! a motor per joint with per-joint motor constraints (see [`DriveProblem`]).
+//!
 //! Energy rises with every link mass, so the optimum is the lightest feasible design; the study
 //! reports which constraint, if any, excludes the lighter ones (ERRATA.md: the paper's 60 %
 //! optimum needs a constraint it does not show).
@@ -38,7 +41,10 @@
 //! * `prepare.rs`: [`LegStudy::prepare`], the study file → [`LegCase`] as named steps;
 //! * `case.rs`: [`LegCase`], [`Design`], [`InfillPair`], [`LegCase::simulate`];
 //! * `simulation.rs`: [`LegSimulation`], what `leg simulate` returns;
-//! * `problem.rs`: the design problem [`LegProblem`] and its [`CONSTRAINTS`];
+//! * `problem.rs`: the paper's design problem [`LegProblem`] and its [`CONSTRAINTS`];
+//! * `drive.rs`: the drive design space [`DriveProblem`] (infills, a gear ratio and a motor per
+//!   joint), its constraints, and the exact per-joint oracle [`DriveProblem::oracle`];
+//! * `drive_optimization.rs`: [`LegCase::optimize_drive`] and [`DriveOptimization`];
 //! * `optimization.rs`: [`LegCase::optimize`] and [`LegOptimization`];
 //! * `report.rs`: tables, figures, `report.html`;
 //! * `tune.rs`: [`LegCase::tune`], PID gains for the simulated plant ([`TuneSpec`],

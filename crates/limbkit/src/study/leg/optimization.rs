@@ -388,3 +388,77 @@ fn pso_summary(
         repeats: runs,
     })
 }
+
+impl LegOptimization {
+    /// A plain sentence: how many designs are feasible (naming them when few) and which
+    /// constraints exclude the others, with counts (computed from every design's figures).
+    pub fn feasibility_sentence(&self) -> String {
+        let d = &self.details;
+        let feasible: Vec<String> = d
+            .designs
+            .iter()
+            .filter(|v| v.feasible())
+            .map(|v| v.design.label())
+            .collect();
+        let k = feasible.len();
+        let named = if k == 0 {
+            String::new()
+        } else if k <= 3 {
+            format!(" ({})", feasible.join(", "))
+        } else {
+            String::new()
+        };
+        let mut only = vec![0usize; CONSTRAINTS.len()];
+        for v in d.designs.iter().filter(|v| !v.feasible()) {
+            let bad: Vec<usize> = (0..CONSTRAINTS.len()).filter(|&c| v.g[c] > 0.0).collect();
+            if let [c] = bad[..] {
+                only[c] += 1;
+            }
+        }
+        let others = if k == d.n_designs {
+            "none is excluded".to_string()
+        } else {
+            let by: Vec<String> = d
+                .violated_by
+                .iter()
+                .map(|(n, c)| {
+                    let i = CONSTRAINTS.iter().position(|x| x == n).unwrap_or(0);
+                    format!("{n} ({c} designs, {} by it alone)", only[i])
+                })
+                .collect();
+            format!(
+                "the other {} are excluded by: {}",
+                d.n_designs - k,
+                by.join(", ")
+            )
+        };
+        // With one feasible design: how close it is to its tightest limit, and whether it is
+        // the lightest (energy rises with mass, so every other design is heavier and worse).
+        let why = match d.designs.iter().find(|v| v.feasible()) {
+            Some(f) if k == 1 => {
+                let (c, g) = [0usize, 1, 2, 4]
+                    .iter()
+                    .map(|&c| (c, f.g[c]))
+                    .fold((0, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+                let m: f64 = f.masses_kg.iter().sum();
+                let lightest = d
+                    .designs
+                    .iter()
+                    .all(|v| v.masses_kg.iter().sum::<f64>() >= m);
+                format!(
+                    " The feasible design{} uses {} % of its {} limit.",
+                    if lightest { ", the lightest," } else { "" },
+                    crate::report::fmt_num(100.0 * (1.0 + g), 4),
+                    CONSTRAINTS[c]
+                )
+            }
+            _ => String::new(),
+        };
+        format!(
+            "{} of the {} designs {} feasible{named}; {others}.{why}",
+            k,
+            d.n_designs,
+            if k == 1 { "is" } else { "are" }
+        )
+    }
+}

@@ -462,6 +462,14 @@ fn check_optimize(o: &OptimizeSpec, masses: &InfillMassTable, n: usize) -> Resul
         "optimize.repeats",
         o.repeats,
     )?;
+    let drive = o.drive_pso()?;
+    crate::limits::swarm(
+        "optimize.drive_",
+        drive.particles(),
+        drive.generations(),
+        "optimize.repeats",
+        o.repeats,
+    )?;
     Ok(())
 }
 

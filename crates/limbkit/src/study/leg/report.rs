@@ -645,56 +645,6 @@ impl LegOptimization {
         t
     }
 
-    /// A plain sentence: how many designs are feasible (naming them when few) and which
-    /// constraints exclude the others, with counts (computed from every design's figures).
-    pub fn feasibility_sentence(&self) -> String {
-        let d = &self.details;
-        let feasible: Vec<String> = d
-            .designs
-            .iter()
-            .filter(|v| v.feasible())
-            .map(|v| v.design.label())
-            .collect();
-        let k = feasible.len();
-        let named = if k == 0 {
-            String::new()
-        } else if k <= 3 {
-            format!(" ({})", feasible.join(", "))
-        } else {
-            String::new()
-        };
-        let mut only = vec![0usize; CONSTRAINTS.len()];
-        for v in d.designs.iter().filter(|v| !v.feasible()) {
-            let bad: Vec<usize> = (0..CONSTRAINTS.len()).filter(|&c| v.g[c] > 0.0).collect();
-            if let [c] = bad[..] {
-                only[c] += 1;
-            }
-        }
-        let others = if k == d.n_designs {
-            "none is excluded".to_string()
-        } else {
-            let by: Vec<String> = d
-                .violated_by
-                .iter()
-                .map(|(n, c)| {
-                    let i = CONSTRAINTS.iter().position(|x| x == n).unwrap_or(0);
-                    format!("{n} ({c} designs, {} by it alone)", only[i])
-                })
-                .collect();
-            format!(
-                "the other {} are excluded by: {}",
-                d.n_designs - k,
-                by.join(", ")
-            )
-        };
-        format!(
-            "{} of the {} designs {} feasible{named}; {others}.",
-            k,
-            d.n_designs,
-            if k == 1 { "is" } else { "are" }
-        )
-    }
-
     /// Text on which constraint decides the optimum.
     pub fn binding_note(&self) -> String {
         let d = &self.details;
