@@ -250,7 +250,7 @@ fn optimize_drive(
         eprintln!(
             "leg optimize --space drive: {:.3} s wall (study, {} joint drives, oracle over {} designs, {} PSO repeats)",
             computed.as_secs_f64(),
-            3 * case.optimize.ratios.len() * case.drive_motors.len(),
+            3 * case.optimize.ratios.len() * case.drive_motors.as_ref().map_or(0, Vec::len),
             out.oracle.designs,
             out.repeats.len()
         );

@@ -114,8 +114,9 @@ pub struct LegCase {
     pub battery_efficiency: f64,
     /// Steps per gait cycle.
     pub steps_per_cycle: f64,
-    /// The motors of the drive space (`[optimize] motors`), resolved and checked.
-    pub drive_motors: Vec<DriveMotor>,
+    /// The motors of the drive space (`[optimize] motors`), resolved and checked, or why they
+    /// cannot be (reported by [`LegCase::optimize_drive`]).
+    pub drive_motors: Result<Vec<DriveMotor>, InvalidInput>,
 }
 
 /// A motor of the drive space with the ratings its constraints need.

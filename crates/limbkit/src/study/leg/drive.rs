@@ -189,10 +189,11 @@ impl<'a> DriveProblem<'a> {
             .into());
         }
         let pattern = case.masses.pattern_index(&o.patterns[0])?;
+        let motors: &'a [DriveMotor] = case.drive_motors.as_ref().map_err(|e| e.clone())?;
         let (infills, rows, k) = shared_levels(case)?;
         let labels: Vec<String> = infills.iter().map(|i| format!("{i} %")).collect();
         let ratio_labels: Vec<String> = o.ratios.iter().map(|r| format!("{r}:1")).collect();
-        let motor_labels: Vec<String> = case.drive_motors.iter().map(|m| m.name.clone()).collect();
+        let motor_labels: Vec<String> = motors.iter().map(|m| m.name.clone()).collect();
         let mut vars = vec![
             Variable::levels("link 1 infill", labels.clone())?,
             Variable::levels("links 2-3 infill", labels)?,
@@ -208,14 +209,14 @@ impl<'a> DriveProblem<'a> {
             )?);
         }
         let space = Space::new(vars)?;
-        let nm = case.drive_motors.len();
+        let nm = motors.len();
         let nopt = o.ratios.len() * nm;
         let drives = (0..NJ * nopt)
             .into_par_iter()
             .map(|idx| {
                 let (j, opt) = (idx / nopt, idx % nopt);
-                let d = candidate_drive(case, j, o.ratios[opt / nm], &case.drive_motors[opt % nm]);
-                model.joint_drive(j, &d, case.drive_motors[opt % nm].friction_torque_n_m)
+                let d = candidate_drive(case, j, o.ratios[opt / nm], &motors[opt % nm]);
+                model.joint_drive(j, &d, motors[opt % nm].friction_torque_n_m)
             })
             .collect::<Result<Vec<_>, _>>()?;
         let grid = model.grid();
@@ -245,7 +246,7 @@ impl<'a> DriveProblem<'a> {
             rows,
             pattern,
             ratios: o.ratios.clone(),
-            motors: &case.drive_motors,
+            motors,
             drives,
             uses,
             pair_g,

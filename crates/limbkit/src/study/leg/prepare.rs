@@ -53,7 +53,7 @@ impl LegStudy {
             pattern: self.design.pattern.clone(),
         };
         check_optimize(&self.optimize, &masses, n)?;
-        let drive_motors = drive_motors_for(&self.optimize, &self.motor, &motor, &motor_label)?;
+        let drive_motors = drive_motors_for(&self.optimize, &self.motor, &motor, &motor_label);
         let battery = battery_for(&self.battery)?;
         let case = LegCase {
             chain,
@@ -480,14 +480,15 @@ fn check_optimize(o: &OptimizeSpec, masses: &InfillMassTable, n: usize) -> Resul
 /// increasing.
 ///
 /// # Errors
-/// [`Error::Invalid`] naming `optimize.motors[i]` (unknown motor, a datasheet value the model
-/// needs, no continuous torque, a duplicate) or `optimize.ratios[i]`.
+/// [`InvalidInput`] naming `optimize.motors[i]` (unknown motor, a datasheet value the model
+/// needs, no continuous torque or no-load current, a duplicate) or `optimize.ratios[i]`; kept in
+/// the case and reported when the drive space is optimised (`leg simulate` does not need it).
 fn drive_motors_for(
     o: &OptimizeSpec,
     m: &MotorSpec,
     study_motor: &DcMotor,
     study_label: &str,
-) -> Result<Vec<DriveMotor>, Error> {
+) -> Result<Vec<DriveMotor>, InvalidInput> {
     crate::limits::in_range(
         "optimize.ratios",
         o.ratios.len() as u64,
@@ -497,14 +498,14 @@ fn drive_motors_for(
     )?;
     for (i, r) in o.ratios.iter().enumerate() {
         if !(r.is_finite() && *r > 0.0) {
-            return Err(invalid(
+            return Err(InvalidInput::new(
                 &format!("optimize.ratios[{i}]"),
                 r,
                 "must be a positive gear ratio (motor speed / joint speed)",
             ));
         }
         if i > 0 && *r <= o.ratios[i - 1] {
-            return Err(invalid(
+            return Err(InvalidInput::new(
                 &format!("optimize.ratios[{i}]"),
                 r,
                 "the ratios must be strictly increasing",
@@ -522,18 +523,18 @@ fn drive_motors_for(
     for (i, name) in o.motors.iter().enumerate() {
         let field = format!("optimize.motors[{i}]");
         if out.iter().any(|d| &d.name == name) {
-            return Err(invalid(&field, name, "is listed twice"));
+            return Err(InvalidInput::new(&field, name, "is listed twice"));
         }
         let (motor, label) = if *name == m.preset {
             (*study_motor, format!("{study_label} ([motor] table)"))
         } else {
             named_motor(name).map_err(|e| match e {
-                Error::Invalid(x) => invalid(&field, name, &x.reason),
-                other => invalid(&field, name, &other.to_string()),
+                Error::Invalid(x) => InvalidInput::new(&field, name, &x.reason),
+                other => InvalidInput::new(&field, name, &other.to_string()),
             })?
         };
         let Some(cont) = motor.continuous_torque_n_m else {
-            return Err(invalid(
+            return Err(InvalidInput::new(
                 &field,
                 name,
                 &format!(
@@ -554,7 +555,7 @@ fn drive_motors_for(
                 .and_then(|spec| spec.get(crate::actuator::catalog::Field::NoLoadCurrent))
         };
         let Some(no_load) = no_load else {
-            return Err(invalid(
+            return Err(InvalidInput::new(
                 &field,
                 name,
                 &format!(
