@@ -17,14 +17,20 @@
 //!   (study, model precompute, problem, oracle, PSO, the optimum re-simulated by the stepped
 //!   engine).
 //!
-//! Figures (criterion medians, wall clock, 2-core VM shared with another build, 2026-12-18):
+//! Figures (criterion medians, wall clock, 2-core VM shared with another session's builds,
+//! 2026-12-18; ±10 % between samples):
 //!
 //! | benchmark | median | target |
 //! |---|---|---|
-//! | drive/problem | see below | — |
-//! | drive/oracle | see below | — |
-//! | drive/pso | see below | — |
-//! | drive/optimize_end_to_end | see below | < 1 s |
+//! | drive/problem (96 joint drives, 23,296 joint figures) | 495 ms | — |
+//! | drive/oracle (22,151,168 designs, exact) | 0.16 ms | — |
+//! | drive/pso (10 repeats × 6,040 evaluations) | 11.4 ms | — |
+//! | drive/optimize_end_to_end | 487 ms | < 1 s |
+//!
+//! The table dominates: each entry is a superposition quadratic form plus two passes over the
+//! 2,521 control instants (peak torque and voltage); entries whose torque or voltage bound fails
+//! and whose linear regime is not certified are not simulated. `limbkit leg optimize` itself
+//! (release build, printing included) took 0.6 s wall on the same machine.
 
 use std::time::Duration;
 
