@@ -499,14 +499,14 @@ fn drive_motors_for(
     for (i, r) in o.ratios.iter().enumerate() {
         if !(r.is_finite() && *r > 0.0) {
             return Err(InvalidInput::new(
-                &format!("optimize.ratios[{i}]"),
+                format!("optimize.ratios[{i}]"),
                 r,
                 "must be a positive gear ratio (motor speed / joint speed)",
             ));
         }
         if i > 0 && *r <= o.ratios[i - 1] {
             return Err(InvalidInput::new(
-                &format!("optimize.ratios[{i}]"),
+                format!("optimize.ratios[{i}]"),
                 r,
                 "the ratios must be strictly increasing",
             ));
@@ -530,14 +530,14 @@ fn drive_motors_for(
         } else {
             named_motor(name).map_err(|e| match e {
                 Error::Invalid(x) => InvalidInput::new(&field, name, &x.reason),
-                other => InvalidInput::new(&field, name, &other.to_string()),
+                other => InvalidInput::new(&field, name, other.to_string()),
             })?
         };
         let Some(cont) = motor.continuous_torque_n_m else {
             return Err(InvalidInput::new(
                 &field,
                 name,
-                &format!(
+                format!(
                     "{name} has no continuous_torque (the RMS-current constraint needs it{})",
                     if *name == m.preset {
                         "; give [motor] continuous_torque"
@@ -558,7 +558,7 @@ fn drive_motors_for(
             return Err(InvalidInput::new(
                 &field,
                 name,
-                &format!(
+                format!(
                     "{name} has no no_load_current (the friction torque Kt I0 needs it{})",
                     if *name == m.preset {
                         "; give [motor] no_load_current"
