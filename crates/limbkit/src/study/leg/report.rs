@@ -806,6 +806,7 @@ impl LegOptimization {
         .section(
             Section::new("Result")
                 .paragraph(self.headline())
+                .paragraph(self.feasibility_sentence())
                 .paragraph(format!(
                     "Energy rises with every link mass (designs.csv), so the optimum is the lightest feasible design; {}",
                     self.binding_note()
