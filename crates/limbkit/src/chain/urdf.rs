@@ -43,10 +43,14 @@ fn prescan(text: &str) -> Result<(), ChainError> {
         };
         let opened = match reader.read_event() {
             Ok(Event::Start(e)) => {
+                plain_names(&e, at)?;
                 depth += 1;
                 Some((depth, kind(e.local_name().as_ref())))
             }
-            Ok(Event::Empty(e)) => Some((depth + 1, kind(e.local_name().as_ref()))),
+            Ok(Event::Empty(e)) => {
+                plain_names(&e, at)?;
+                Some((depth + 1, kind(e.local_name().as_ref())))
+            }
             Ok(Event::End(_)) => {
                 depth = depth.saturating_sub(1);
                 None
@@ -79,6 +83,29 @@ fn prescan(text: &str) -> Result<(), ChainError> {
             return Err(urdf_err(format!(
                 "more than {MAX_URDF_LINKS} links or joints; limbkit reads serial chains of at most {} moving joints",
                 crate::limits::MAX_JOINTS
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Refuses an element whose attributes do not parse, or whose element or attribute names carry
+/// a namespace prefix (`xacro:macro`, `:upper`): URDF uses none, and the URDF crate's XML
+/// layer panics on an unbound prefix (found by the `urdf` fuzz target).
+fn plain_names(e: &quick_xml::events::BytesStart<'_>, at: u64) -> Result<(), ChainError> {
+    let prefixed = |name: &[u8]| name.contains(&b':') && !name.starts_with(b"xmlns:");
+    if prefixed(e.name().as_ref()) {
+        return Err(urdf_err(format!(
+            "element <{}> at byte {at} has a namespace prefix; URDF uses none (xacro files must be expanded first)",
+            String::from_utf8_lossy(e.name().as_ref())
+        )));
+    }
+    for a in e.attributes() {
+        let a = a.map_err(|err| urdf_err(format!("XML attribute at byte {at}: {err}")))?;
+        if prefixed(a.key.as_ref()) {
+            return Err(urdf_err(format!(
+                "attribute '{}' at byte {at} has a namespace prefix; URDF uses none",
+                String::from_utf8_lossy(a.key.as_ref())
             )));
         }
     }
@@ -446,6 +473,24 @@ mod tests {
             ))
             .is_ok()
         );
+    }
+
+    /// The `urdf` fuzz target's crash of stop 22: an attribute with an unbound namespace prefix
+    /// (`xmlns="-0.32":upper=…`) made the URDF crate's XML layer panic; it is refused.
+    #[test]
+    fn fuzz_crash_unbound_namespace_prefix_is_refused() {
+        let bytes = include_bytes!("../../tests/data/fuzz/urdf-crash-e27549ea.urdf");
+        let text = std::str::from_utf8(bytes).unwrap();
+        let e = Chain::from_urdf_str(text, [0.0; 3]).unwrap_err();
+        assert!(
+            e.to_string().contains("XML attribute") || e.to_string().contains("namespace prefix"),
+            "{e}"
+        );
+        let xacro = PENDULUM
+            .replace("<robot name", "<robot xmlns:xacro=\"x\" name")
+            .replace("<link name", "<xacro:link name");
+        let e = Chain::from_urdf_str(&xacro, [0.0; 3]).unwrap_err();
+        assert!(e.to_string().contains("namespace prefix"), "{e}");
     }
 
     #[test]
