@@ -7,7 +7,12 @@
 //! with the drive and `--walk 10min` in under 1 s (release).
 //! Run: `cargo bench -p limbkit --bench knee`.
 //!
-//! Figures (medians, 2-core dev machine, 2026-12-18, issue 13: Horst S01 adult gait, rom
+//! Figures (medians, quiet 2-core dev machine, 2026-12-18, stop 22, issue 13: objective
+//! `energy` in two stages, the swarm's drive on 100 gait samples): default run 738 ms, with a
+//! 60-minute walk 741 ms, objective `rom` alone 411 ms, run + all outputs 1.18 s, cycle check of
+//! 100 samples 7.6 µs. With a fuzzer on one of the two cores the default run took 1.43 s.
+//!
+//! Earlier figures (medians, 2-core dev machine, 2026-12-18, issue 13: Horst S01 adult gait, rom
 //! objective, catalog motor, the drive of both designs along the gait): run 369 ms, run with a
 //! 60-minute walk 404 ms, run + all outputs 789 ms, cycle check of 100 samples 6.4 µs.
 //!
