@@ -5,14 +5,13 @@ use std::path::PathBuf;
 
 use clap::builder::TypedValueParser;
 use clap::{Args, Subcommand};
-use limbkit::mechanism::cycloid::geometry::MAX_LOBES;
-use limbkit::mechanism::cycloid::{Configuration, EfficiencyModel};
+use limbkit::mechanism::cycloid::Configuration;
 use limbkit::study::StudySource;
-use limbkit::study::cycloid::{self, CycloidStudy, LoadSection, MaterialSpec};
-use limbkit::units::{Dimension, Length, Torque};
+use limbkit::study::api::{CycloidFlags, Naming, QuantityText};
+use limbkit::study::cycloid;
 
 use crate::cli::common::{
-    CliError, Format, OutputArgs, finite, named_values, print_table, quantity_flag, study_source,
+    CliError, Format, OutputArgs, finite, named_values, print_table, study_source,
 };
 
 /// Arguments of `limbkit cycloid`.
@@ -99,119 +98,28 @@ pub(crate) struct DesignArgs {
     pub output: OutputArgs,
 }
 
-fn length(flag: &str, text: &str) -> Result<Length, CliError> {
-    quantity_flag(flag, text, Dimension::Length).map(Length::from_si)
-}
-
-/// Applies the flags to `study`; returns the overrides as `--flag value` text.
-fn apply(args: &DesignArgs, study: &mut CycloidStudy) -> Result<Vec<String>, CliError> {
-    let mut said = Vec::new();
-    let d = &mut study.disc;
-    if let Some(n) = args.lobes {
-        d.lobes = u32::try_from(n)
-            .ok()
-            .filter(|n| (2..=MAX_LOBES).contains(n))
-            .ok_or_else(|| {
-                CliError::Input(format!(
-                    "invalid --lobes {n}: a cycloidal disc needs 2 to {MAX_LOBES} lobes"
-                ))
-            })?;
-        said.push(format!("--lobes {n}"));
+/// The flags as the library's request (the library applies them to the study).
+fn flags(args: &DesignArgs) -> CycloidFlags {
+    let text = |t: &Option<String>| t.as_deref().map(QuantityText::from);
+    CycloidFlags {
+        lobes: args.lobes,
+        pin_circle_diameter: text(&args.pin_circle_diameter),
+        eccentricity: text(&args.eccentricity),
+        pin_radius: text(&args.pin_radius),
+        thickness: text(&args.thickness),
+        output_pins: args.output_pins,
+        output_pin_radius: text(&args.output_pin_radius),
+        output_hole_clearance: text(&args.output_hole_clearance),
+        output_hole_circle_diameter: text(&args.output_hole_circle_diameter),
+        bore_diameter: text(&args.bore_diameter),
+        min_web: text(&args.min_web),
+        configuration: args.configuration.map(|c| c.name().to_string()),
+        output_torque: text(&args.output_torque),
+        pin_material: args.pin_material.clone(),
+        disc_material: args.disc_material.clone(),
+        efficiency: args.efficiency.clone(),
+        points: args.points,
     }
-    let mut set = |flag: &str, v: &Option<String>, slot: &mut Length| -> Result<(), CliError> {
-        if let Some(t) = v {
-            *slot = length(flag, t)?;
-            said.push(format!("{flag} {t}"));
-        }
-        Ok(())
-    };
-    set(
-        "--pin-circle-diameter",
-        &args.pin_circle_diameter,
-        &mut d.pin_circle_diameter,
-    )?;
-    set("--eccentricity", &args.eccentricity, &mut d.eccentricity)?;
-    set("--pin-radius", &args.pin_radius, &mut d.pin_radius)?;
-    let opt = |flag: &str,
-               v: &Option<String>,
-               slot: &mut Option<Length>,
-               said: &mut Vec<String>|
-     -> Result<(), CliError> {
-        if let Some(t) = v {
-            *slot = Some(length(flag, t)?);
-            said.push(format!("{flag} {t}"));
-        }
-        Ok(())
-    };
-    opt("--thickness", &args.thickness, &mut d.thickness, &mut said)?;
-    opt(
-        "--output-pin-radius",
-        &args.output_pin_radius,
-        &mut d.output_pin_radius,
-        &mut said,
-    )?;
-    opt(
-        "--output-hole-clearance",
-        &args.output_hole_clearance,
-        &mut d.output_hole_clearance,
-        &mut said,
-    )?;
-    opt(
-        "--output-hole-circle-diameter",
-        &args.output_hole_circle_diameter,
-        &mut d.output_hole_circle_diameter,
-        &mut said,
-    )?;
-    opt(
-        "--bore-diameter",
-        &args.bore_diameter,
-        &mut d.bore_diameter,
-        &mut said,
-    )?;
-    opt("--min-web", &args.min_web, &mut d.min_web, &mut said)?;
-    if let Some(m) = args.output_pins {
-        d.output_pins = Some(m);
-        said.push(format!("--output-pins {m}"));
-    }
-    if let Some(c) = args.configuration {
-        d.configuration = Some(c);
-        said.push(format!("--configuration {}", c.name()));
-    }
-    if let Some(t) = &args.output_torque {
-        let torque = Torque::from_si(quantity_flag("--output-torque", t, Dimension::Torque)?);
-        match &mut study.load {
-            Some(l) => l.output_torque = torque,
-            None => study.load = Some(LoadSection::with_torque(torque)),
-        }
-        said.push(format!("--output-torque {t}"));
-    }
-    for (flag, v, pin) in [
-        ("--pin-material", &args.pin_material, true),
-        ("--disc-material", &args.disc_material, false),
-    ] {
-        if let Some(name) = v {
-            let l = study.load.as_mut().ok_or_else(|| {
-                CliError::Input(format!(
-                    "{flag} needs a load case: give --output-torque or a [load] section"
-                ))
-            })?;
-            let spec = MaterialSpec::Preset(name.clone());
-            if pin {
-                l.pin_material = spec;
-            } else {
-                l.disc_material = spec;
-            }
-            said.push(format!("{flag} {name}"));
-        }
-    }
-    if let Some(e) = &args.efficiency {
-        let m: EfficiencyModel = e
-            .parse()
-            .map_err(|msg| CliError::Input(format!("invalid --efficiency: {msg}")))?;
-        study.efficiency = Some(m);
-        said.push(format!("--efficiency {e}"));
-    }
-    Ok(said)
 }
 
 pub(crate) fn run(args: &CycloidArgs) -> Result<(), CliError> {
@@ -225,16 +133,10 @@ fn design(args: &DesignArgs) -> Result<(), CliError> {
         out!("{}", cycloid::DEFAULT_STUDY);
         return Ok(());
     }
-    if let Some(k) = args.points {
-        if !(3..=1_000_000).contains(&k) {
-            return Err(CliError::Input(format!(
-                "invalid --points {k}: give 3 to 1000000 profile points"
-            )));
-        }
-    }
+    let request = flags(args);
     let src = study_source(args.study.as_deref(), "cycloid", cycloid::DEFAULT_STUDY)?;
     let mut study = cycloid::load(&src)?;
-    let said = apply(args, &mut study)?;
+    let said = request.apply(&mut study, Naming::Flag)?;
     args.output.precheck()?;
     let out = cycloid::run(&study)?;
     finite(&out.design_json(None))?;

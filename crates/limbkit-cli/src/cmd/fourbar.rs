@@ -5,15 +5,15 @@ use std::str::FromStr;
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use clap::{Args, Subcommand};
 use limbkit::mechanism::fourbar::analysis::{self, AnalysisOptions};
-use limbkit::mechanism::fourbar::knee::KneeSweep;
-use limbkit::mechanism::fourbar::{Branch, Flexion, FourBar, FourBarError, KneeLink, KneeMap};
+use limbkit::mechanism::fourbar::{Branch, Flexion, FourBar, FourBarError, KneeLink};
 use limbkit::report::fmt_num;
+use limbkit::study::api::{FourbarAnalyzeFlags, Naming, QuantityList, QuantityText};
 use limbkit::study::fourbar;
-use limbkit::units::{Dimension, parse_list, to_unit};
+use limbkit::units::{Dimension, to_unit};
 
 use crate::cli::common::{
     Bar, CliError, Format, OutputArgs, StudyCommandArgs, finite, flag_name, print_table,
-    quantity_flag, study_source,
+    study_source,
 };
 
 /// Arguments of `limbkit fourbar`.
@@ -197,16 +197,6 @@ where
         .try_map(|s| s.parse::<T>())
 }
 
-/// The SI value of flag `field` if given, else `default` (already SI).
-fn quantity_or(
-    field: &str,
-    text: Option<&str>,
-    dim: Dimension,
-    default: f64,
-) -> Result<f64, CliError> {
-    text.map_or(Ok(default), |t| quantity_flag(field, t, dim))
-}
-
 /// A library error about the linkage or the analysis options, naming the flag of its field.
 fn linkage_error(e: &FourBarError) -> CliError {
     CliError::Input(match e.field() {
@@ -258,68 +248,28 @@ fn synthesize(args: &StudyCommandArgs, quiet: bool) -> Result<(), CliError> {
 }
 
 fn analyze(a: &AnalyzeArgs) -> Result<(), CliError> {
-    let table5 = FourBar::al_kouzbary_2022();
-    let defaults = AnalysisOptions::default();
-    let len = |field: &str, t: &Option<String>, default: f64| {
-        quantity_or(field, t.as_deref(), Dimension::Length, default)
+    let text = |t: &Option<String>| t.as_deref().map(QuantityText::from);
+    let flags = FourbarAnalyzeFlags {
+        r1: text(&a.r1),
+        r2: text(&a.r2),
+        r3: text(&a.r3),
+        rb: text(&a.rb),
+        theta0: text(&a.theta0),
+        branch: Some(a.branch.name().to_string()),
+        knee_link: Some(a.knee_link.name().to_string()),
+        knee_zero: text(&a.knee_zero),
+        knee_flexion: Some(a.knee_flexion.name().to_string()),
+        theta1: a.theta1.clone().map(QuantityList::Text),
+        sweep: a.sweep,
+        input_torque: text(&a.input_torque),
+        efficiency: text(&a.efficiency),
+        mu_min: text(&a.mu_min),
+        toggle_tolerance: text(&a.toggle_tolerance),
     };
-    let angle = |field: &str, t: &Option<String>, default: f64| {
-        quantity_or(field, t.as_deref(), Dimension::Angle, default)
-    };
-    let fb = FourBar::new(
-        len("r1", &a.r1, table5.r1())?,
-        len("r2", &a.r2, table5.r2())?,
-        len("r3", &a.r3, table5.r3())?,
-        len("rb", &a.rb, table5.rb())?,
-        angle("theta0", &a.theta0, table5.theta0())?,
-    )
-    .map_err(|e| linkage_error(&e))?;
-    let theta1 = match (&a.theta1, a.sweep) {
-        (Some(list), _) => parse_list(list, Dimension::Angle)
-            .map_err(|e| CliError::Input(format!("--theta1: {e}")))?,
-        (None, Some(0)) => {
-            return Err(CliError::Input(
-                "--sweep: give at least 1 crank angle".into(),
-            ));
-        }
-        (None, Some(n)) => {
-            limbkit::limits::at_most(
-                "--sweep",
-                n as u64,
-                limbkit::limits::MAX_SWEEP_POINTS as u64,
-                "points",
-            )
-            .map_err(|e| CliError::from(limbkit::Error::from(e)))?;
-            KneeSweep::uniform_angles(n)
-        }
-        (None, None) => defaults.theta1.clone(),
-    };
-    let opts = AnalysisOptions {
-        branch: a.branch,
-        knee: KneeMap {
-            link: a.knee_link,
-            zero: angle("knee_zero", &a.knee_zero, defaults.knee.zero)?,
-            flexion: a.knee_flexion,
-        },
-        efficiency: quantity_or(
-            "efficiency",
-            a.efficiency.as_deref(),
-            Dimension::Ratio,
-            defaults.efficiency,
-        )?,
-        mu_min: angle("mu_min", &a.mu_min, defaults.mu_min)?,
-        toggle_tolerance: angle(
-            "toggle_tolerance",
-            &a.toggle_tolerance,
-            defaults.toggle_tolerance,
-        )?,
-        input_torque: a
-            .input_torque
-            .as_deref()
-            .map(|t| quantity_flag("input_torque", t, Dimension::Torque))
-            .transpose()?,
-        theta1,
-    };
+    let (fb, opts) = flags.resolve(Naming::Flag).map_err(|e| match e {
+        limbkit::Error::FourBar(e) => linkage_error(&e),
+        other => other.into(),
+    })?;
     a.output.precheck()?;
     let out = analysis::analyze(&fb, &opts).map_err(|e| linkage_error(&e))?;
     finite(&out)?;

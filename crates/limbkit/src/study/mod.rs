@@ -4,6 +4,8 @@
 //! `include_str!`), so it runs with no input; a user's own TOML file replaces it. Units in study
 //! files are explicit (see [`crate::units`]), unknown keys are rejected (see [`crate::config`]).
 //!
+//! * [`api`]: one entry point per command for bindings and servers (request in, the CLI's JSON
+//!   document out).
 //! * [`battery`]: battery runtime and steps per charge (seed 001 Section 8, Table 7).
 //! * [`mod@bench`]: `limbkit optimize bench`: the PSO on test functions and engineering problems,
 //!   per-seed results, statistics, timing and outputs.
@@ -18,6 +20,7 @@
 //! * [`row`]: a reproduce row (paper value, limbkit value, tolerance, status), shared by all.
 //! * [`reproduce`]: runs every built-in paper study and compares with the printed values.
 
+pub mod api;
 pub mod battery;
 pub mod bench;
 pub mod chain;
