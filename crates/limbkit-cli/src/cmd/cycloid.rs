@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::builder::TypedValueParser;
 use clap::{Args, Subcommand};
 use limbkit::mechanism::cycloid::Configuration;
-use limbkit::study::StudySource;
+use limbkit::study::api::flags::with_overrides;
 use limbkit::study::api::{CycloidFlags, Naming, QuantityText};
 use limbkit::study::cycloid;
 
@@ -162,18 +162,7 @@ fn design(args: &DesignArgs) -> Result<(), CliError> {
         }
     }
     if args.output.out.is_some() {
-        let report_src = if said.is_empty() {
-            src.clone()
-        } else {
-            StudySource::new(
-                src.name.clone(),
-                format!(
-                    "{}\n# overridden on the command line: {}\n",
-                    src.text,
-                    said.join(" ")
-                ),
-            )
-        };
+        let report_src = with_overrides(&src, &said, "on the command line");
         let files = out.outputs(&report_src, args.output.force)?;
         args.output.write(&files)?;
     }

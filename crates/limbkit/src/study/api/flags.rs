@@ -437,6 +437,23 @@ impl CycloidFlags {
     }
 }
 
+/// `src` with a closing comment recording the overrides `said` (`"--lobes 12"`), made `by`
+/// (`"on the command line"`, `"by the request"`), for the report's copy of the study file;
+/// `src` itself when nothing was overridden.
+pub fn with_overrides(
+    src: &crate::study::StudySource,
+    said: &[String],
+    by: &str,
+) -> crate::study::StudySource {
+    if said.is_empty() {
+        return src.clone();
+    }
+    crate::study::StudySource::new(
+        src.name.clone(),
+        format!("{}\n# overridden {by}: {}\n", src.text, said.join(" ")),
+    )
+}
+
 /// A quantity as the user wrote it, for the override record.
 fn shown(q: &QuantityText) -> String {
     match q {

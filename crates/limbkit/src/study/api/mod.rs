@@ -345,23 +345,9 @@ pub fn cycloid_design(
     let out = cycloid::run(&s)?;
     document(&out.design_json(None))?;
     let json = document(&out.design_json(flags.points))?;
-    let files = if want_files {
-        let report_src = if said.is_empty() {
-            src
-        } else {
-            StudySource::new(
-                src.name.clone(),
-                format!(
-                    "{}\n# overridden by the request: {}\n",
-                    src.text,
-                    said.join(" ")
-                ),
-            )
-        };
-        Some(out.outputs(&report_src, false)?)
-    } else {
-        None
-    };
+    let files = want_files
+        .then(|| out.outputs(&flags::with_overrides(&src, &said, "by the request"), false))
+        .transpose()?;
     Ok(Run { json, files })
 }
 
