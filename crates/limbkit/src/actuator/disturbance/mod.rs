@@ -565,13 +565,7 @@ impl LoadDisturbanceModel {
                 );
             }
             if let Some((t, reason)) = run.divergence {
-                if divergence.as_ref().is_none_or(|d| t < d.t_s) {
-                    divergence = Some(Divergence {
-                        joint: j,
-                        t_s: t,
-                        reason,
-                    });
-                }
+                Divergence::keep_earliest(&mut divergence, j, t, reason);
                 simulated = simulated.min(run.simulated_s);
             }
             results.push(run.result);
@@ -658,13 +652,7 @@ impl LoadDisturbanceModel {
         for (j, run) in runs.into_iter().enumerate() {
             let run = run?;
             if let Some((t, reason)) = run.divergence {
-                if divergence.as_ref().is_none_or(|d| t < d.t_s) {
-                    divergence = Some(Divergence {
-                        joint: j,
-                        t_s: t,
-                        reason,
-                    });
-                }
+                Divergence::keep_earliest(&mut divergence, j, t, reason);
                 simulated = simulated.min(run.simulated_s);
             }
             results.push(run.result);

@@ -44,6 +44,21 @@ pub struct Divergence {
     pub reason: String,
 }
 
+impl Divergence {
+    /// Keeps in `found` the earlier of it and joint `joint`'s divergence at `t_s` (s): the
+    /// run reports the first joint to go unstable.
+    pub(crate) fn keep_earliest(
+        found: &mut Option<Divergence>,
+        joint: usize,
+        t_s: f64,
+        reason: String,
+    ) {
+        if found.as_ref().is_none_or(|d| t_s < d.t_s) {
+            *found = Some(Divergence { joint, t_s, reason });
+        }
+    }
+}
+
 /// One actuator's figures over the simulated span.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
 pub struct ActuatorResult {
