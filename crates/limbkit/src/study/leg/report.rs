@@ -7,6 +7,7 @@ use super::optimization::LegOptimization;
 use super::problem::{CONSTRAINTS, DesignValues};
 use super::simulation::LegSimulation;
 use super::spec::Evaluation;
+use crate::actuator::sim::EnergyAudit;
 use crate::report::{
     Axis, Figure, OutputSet, Report, Section, Series, Stack, Style, Table, fmt_num,
 };
@@ -66,20 +67,11 @@ impl LegSimulation {
     /// The energy audit, one row per actuator: every term integrated on its own
     /// (limbkit.energy.audit) and the three residuals.
     pub fn energy_table(&self) -> Table {
-        let mut t = Table::new([
-            "joint",
-            "electrical_j",
-            "resistive_j",
-            "magnetic_j",
-            "back_emf_j",
-            "shaft_work_j",
-            "load_work_j",
-            "gearbox_loss_j",
-            "rotor_kinetic_j",
+        let mut t = Table::new(std::iter::once("joint").chain(EnergyAudit::NAMES).chain([
             "electrical_residual_j",
             "conversion_residual_j",
             "mechanical_residual_j",
-        ]);
+        ]));
         for a in &self.actuators {
             let e = &a.energy_audit;
             let mut row = vec![a.joint.to_string()];
