@@ -34,6 +34,16 @@ pub trait Problem: Sync {
     /// the objective f(x). Must not allocate in the hot path and must be deterministic.
     fn evaluate(&self, x: Point<'_>, g: &mut [f64]) -> f64;
 
+    /// Evaluates a block of `f.len()` decoded points at once (`x`: row-major, `f.len()` ×
+    /// `space().dim()`; `g`: row-major, `f.len()` × [`Problem::constraints`]), for objectives
+    /// that are cheaper vectorised (a numpy callable from the Python bindings). Returns `false`
+    /// (the default) when the problem has no block form; the optimiser then calls
+    /// [`Problem::evaluate`] per point. A block form must give the values `evaluate` would.
+    fn evaluate_block(&self, x: &[f64], f: &mut [f64], g: &mut [f64]) -> bool {
+        let _ = (x, f, g);
+        false
+    }
+
     /// Points where a swarm's first particles start instead of at random (a warm start from
     /// known good designs), each of length `space().dim()` in the relaxed coordinates of
     /// [`crate::optimize::space`] (a continuous variable's own value); coordinates outside the

@@ -165,6 +165,9 @@ fn eval_block<P: Problem + ?Sized>(
     g: &mut [f64],
     parallel: bool,
 ) {
+    if problem.evaluate_block(dec, f, g) {
+        return;
+    }
     if parallel {
         if m == 0 {
             f.par_iter_mut()
