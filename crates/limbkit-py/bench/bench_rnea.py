@@ -10,6 +10,20 @@ Targets: (1) limbkit no slower than Pinocchio; (2) the batch at least 20x faster
 Both models are limbkit's own exports (`Chain.to_urdf()`) so the two compute the same thing.
 
     target/venv/bin/python crates/limbkit-py/bench/bench_rnea.py [--states 100000] [--model puma560]
+
+Past figures (2026-12-18, the 2-core shared dev machine under load average 7-9, release wheel,
+CPython 3.11, numpy 2.4.6, pin 4.1.0; best of 7):
+
+| model | Chain.rnea | pin.rnea | pin/limbkit | rnea_batch 1e5 | pin loop 1e5 | speed-up |
+|---|---|---|---|---|---|---|
+| prosthesis3 | 1.15 us | 1.81 us | 1.57 | 47.6 ms | 261 ms | 5.5x |
+| puma560 | 1.65 us | 2.82 us | 1.71 | 97.3 ms | 364 ms | 3.7x |
+| prosthesis3, RAYON_NUM_THREADS=1 | 1.33 us | 1.38 us | 1.04 | 51.5 ms | 258 ms | 5.0x |
+
+The batch runs at ~0.5 us per state here, the library's own RNEA cost under this load
+(criterion, quiet machine: 155 ns for prosthesis3, benches/chain.rs); the two cores were busy
+with other builds, so rayon added little. The 20x target needs about 8 cores at this per-state
+cost, or a faster RNEA kernel.
 """
 
 import argparse
