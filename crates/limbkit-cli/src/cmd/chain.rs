@@ -1,4 +1,4 @@
-//! `limbkit chain fk|jacobian|ik|dynamics|compliance|export-urdf|show`.
+//! `limbkit chain fk|jacobian|ik|dynamics|compliance|export-urdf|export-mjcf|show`.
 
 use std::path::{Path, PathBuf};
 
@@ -33,6 +33,9 @@ pub(crate) enum ChainCommand {
     Compliance(ComplianceArgs),
     /// Print the model as URDF.
     ExportUrdf(ModelArgs),
+    /// Print the model as MJCF for MuJoCo (frames as export-urdf, one motor actuator per joint;
+    /// with --motor and --ratio: gear, armature, damping and force range from the motor).
+    ExportMjcf(MjcfArgs),
     /// Print the model's joints, limits and links.
     Show(ShowArgs),
 }
@@ -103,6 +106,26 @@ pub(crate) struct ComplianceArgs {
     /// 117.68,117.68,1176.8.
     #[arg(long, allow_hyphen_values = true)]
     pub force: Option<String>,
+}
+
+/// Arguments of `chain export-mjcf`.
+#[derive(Debug, Args)]
+pub(crate) struct MjcfArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Catalog motor(s) (`limbkit motor list`): one for every joint, or one per joint (repeat
+    /// the flag or separate with commas). Needs --ratio.
+    #[arg(long, value_delimiter = ',', requires = "ratio")]
+    pub motor: Vec<String>,
+    /// Gear ratio(s), motor speed / joint speed: one for every joint, or one per joint. Needs
+    /// --motor.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        requires = "motor",
+        allow_hyphen_values = true
+    )]
+    pub ratio: Vec<String>,
 }
 
 /// Arguments of `chain show`.
@@ -242,8 +265,32 @@ pub(crate) fn run(args: &ChainArgs) -> Result<(), CliError> {
             out!("{}", chain.to_urdf()?);
             Ok(())
         }
+        ChainCommand::ExportMjcf(a) => export_mjcf(a),
         ChainCommand::Show(a) => show(a),
     }
+}
+
+fn export_mjcf(a: &MjcfArgs) -> Result<(), CliError> {
+    let chain = load_model(&a.model)?;
+    let motors = a
+        .motor
+        .iter()
+        .map(|m| limbkit::actuator::catalog::by_name(m.trim()).map_err(limbkit::Error::from))
+        .collect::<Result<Vec<_>, _>>()?;
+    let ratios = a
+        .ratio
+        .iter()
+        .map(|r| {
+            r.trim().parse::<f64>().map_err(|_| {
+                input(format!(
+                    "{}: '{r}' is not a number (a gear ratio, e.g. 100)",
+                    flag_name("ratio")
+                ))
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    out!("{}", study::export_mjcf(&chain, &motors, &ratios)?);
+    Ok(())
 }
 
 fn compliance(a: &ComplianceArgs) -> Result<(), CliError> {

@@ -1,5 +1,6 @@
 //! `limbkit knee study`: seed 000 end to end (gait target → four-bar synthesis → cycloid →
-//! torque chain → demand check → report and CAD files).
+//! torque chain → demand check → report and CAD files); `limbkit knee export-mjcf`: the designed
+//! knee as a MuJoCo model.
 
 use std::path::{Path, PathBuf};
 
@@ -30,6 +31,20 @@ pub(crate) enum KneeCommand {
         after_help = "Without a study file the built-in seed 000 case runs (the knee angle and moment of one adult, Horst et al. 2019 subject S01, per kg × 120 kg; the corrected cycloid e = 1.4 mm). [gait] builtin = \"schwartz2008-free\" (children's data) or \"treadmill\" choose another built-in.\nA gait file of your own replaces the target: set [gait] file = \"walk.csv\" (relative to the study file) with the options of `limbkit gait summarize` (markers, heel_strike, side, lowpass, columns, subject_mass, ...); for an OpenSim trial also moment_file = \"x_ID.sto\" and force_file = \"x_forces.sto\".\nWith --out, the disc's CAD files are written only for a valid disc unless --force (which also replaces a non-empty DIR).\nExample: limbkit knee study --print-default > my_knee.toml; limbkit knee study my_knee.toml --out knee/"
     )]
     Study(StudyArgs),
+    /// Run the study and print its designed knee as MJCF for MuJoCo: thigh, the four-bar's
+    /// links with the designed dimensions, the loop closed by an equality `connect`, the crank
+    /// driven by the motor through the cycloid and belt ratios, the shank on the knee link.
+    ExportMjcf(ExportMjcfArgs),
+}
+
+/// Arguments of `limbkit knee export-mjcf`.
+#[derive(Debug, Args)]
+pub(crate) struct ExportMjcfArgs {
+    /// Study file (TOML). Without it, the built-in seed 000 case.
+    pub study: Option<PathBuf>,
+    /// A catalog motor (`limbkit motor list`); overrides `[motor]`.
+    #[arg(long, value_name = "NAME")]
+    pub motor: Option<String>,
 }
 
 /// Arguments of `limbkit knee study`.
@@ -54,7 +69,40 @@ pub(crate) struct StudyArgs {
 pub(crate) fn run(args: &KneeArgs, quiet: bool) -> Result<(), CliError> {
     match &args.command {
         KneeCommand::Study(a) => study(a, quiet),
+        KneeCommand::ExportMjcf(a) => export_mjcf(a, quiet),
     }
+}
+
+/// `knee export-mjcf`: the study as `knee study` runs it (without `--out`), then the designed
+/// knee as MJCF on stdout.
+fn export_mjcf(args: &ExportMjcfArgs, quiet: bool) -> Result<(), CliError> {
+    let src = study_source(args.study.as_deref(), "knee", knee::DEFAULT_STUDY)?;
+    let mut study = knee::load(&src)?;
+    if let Some(m) = &args.motor {
+        study.motor = knee::MotorSection::catalog(m);
+    }
+    if let Some(f) = study.motor.file.clone() {
+        let p = relative_to_study(args.study.as_deref(), &f);
+        let bytes = read_input(&p, "motor.file")?;
+        let text = String::from_utf8(bytes).map_err(|_| {
+            CliError::Input(format!("motor.file: {} is not UTF-8 text", p.display()))
+        })?;
+        study.motor.attach_file(&text, &p.display().to_string())?;
+    }
+    let path = args.study.as_deref();
+    let g = &study.gait;
+    let file = gait_bytes(path, "file", g.file.as_deref())?;
+    let moment_file = gait_bytes(path, "moment_file", g.moment_file.as_deref())?;
+    let force_file = gait_bytes(path, "force_file", g.force_file.as_deref())?;
+    let bytes = knee::GaitBytes {
+        file: file.as_deref(),
+        moment_file: moment_file.as_deref(),
+        force_file: force_file.as_deref(),
+    };
+    let out = knee::run(&study, bytes, &Bar::new(quiet))?;
+    let motor = study.motor.spec()?;
+    out!("{}", knee::mjcf::export_mjcf(&out, &motor)?);
+    Ok(())
 }
 
 /// Reads the file of `[gait]` key `key` (`file`, `moment_file`, `force_file`), if given,
@@ -102,7 +150,9 @@ fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
     };
     let out = knee::run(&study, bytes, &Bar::new(quiet))?;
     if args.output.out.is_some() {
-        let files = out.outputs(&src, args.output.force)?;
+        let mut files = out.outputs(&src, args.output.force)?;
+        // OpenSim storage files of the designed knee's drive (angles, torques, motor).
+        out.add_sto(&mut files)?;
         args.output.write(&files)?;
     }
     match args.output.format {

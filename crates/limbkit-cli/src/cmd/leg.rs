@@ -143,7 +143,10 @@ fn simulate(a: &SimulateArgs) -> Result<(), CliError> {
     a.output.precheck()?;
     let sim = case.simulate(&design, mode, a.output.out.is_some())?;
     if a.output.out.is_some() {
-        a.output.write(&sim.outputs(&case, &src)?)?;
+        let mut files = sim.outputs(&case, &src)?;
+        // OpenSim storage files of the trace (angles.sto, torques.sto, motors.sto).
+        sim.add_sto(&mut files)?;
+        a.output.write(&files)?;
     }
     match a.output.format {
         Format::Json => a.output.print_json(&sim)?,

@@ -29,6 +29,9 @@
 //! states and per-joint lists are read by [`states`]. Errors are [`ChainError`]s
 //! ([`mod@error`]), all input errors.
 //!
+//! A chain is exported as URDF ([`urdf`]) or as MJCF for MuJoCo ([`mjcf`]: bodies, joints,
+//! inertials, limits, gravity and one motor actuator per joint).
+//!
 //! Numbers are SI throughout: m, rad, kg, kg·m², N·m, N, m/s².
 
 pub mod dynamics;
@@ -36,6 +39,7 @@ pub mod error;
 pub mod file;
 pub mod ik;
 pub mod kinematics;
+pub mod mjcf;
 pub mod model;
 pub mod prosthesis;
 pub mod source;
@@ -47,6 +51,7 @@ pub mod urdf;
 pub use error::ChainError;
 pub use file::{BUILTIN_NAMES, PROSTHESIS3_TOML, PUMA560_TOML};
 pub use ik::{DlsOptions, DlsOutcome, DlsStatus};
+pub use mjcf::MjcfDrive;
 pub use model::{
     Chain, DhConvention, DhDescription, DhJoint, DhRow, Inertial, JointInfo, JointKind,
     JointLimits, JointSpec, MAX_DOF, Rotor,

@@ -5,6 +5,7 @@
 //! * [`output`]: an in-memory set of files written to `--out DIR` atomically.
 //! * [`render`]: one SVG/PNG rendering helper for every figure and drawing.
 //! * [`finite`]: the guard that every number of a result is finite before it is printed.
+//! * [`sto`]: OpenSim storage files (`.sto`) of time series.
 //!
 //! This is the edge of the library: numeric modules return plain data, studies turn it into a
 //! [`output::OutputSet`], and only [`output::write_dir`] touches the file system.
@@ -14,6 +15,7 @@ pub mod html;
 pub mod output;
 pub mod plot;
 pub mod render;
+pub mod sto;
 
 pub use html::{Block, Report, Section, Table, fmt_num};
 pub use output::{OutputError, OutputSet};

@@ -7,13 +7,17 @@
 //!   model's description, computed from a [`crate::chain::Chain`] and joint states; each
 //!   serialises to the JSON document `limbkit chain …` prints.
 //! * [`report`]: their tables.
+//! * [`mjcf`]: the MJCF export with catalog motors behind gearboxes (armature, damping of a
+//!   short-circuited winding, gear, force range).
 //! * [`mod@rows`]: the reproduce rows (seed001.eq4–6, seed001.eq16, seed001.appA, seed001.table2,
 //!   Section 7) and the Table 2 figure.
 
+pub mod mjcf;
 pub mod outcome;
 pub mod report;
 pub mod rows;
 
+pub use mjcf::{export_mjcf, motor_drive};
 pub use outcome::{
     ComplianceInput, ComplianceOutcome, ComplianceState, DynamicsOutcome, DynamicsState, FkOutcome,
     FkState, IkMethod, IkOutcome, IkSolutionRow, JacobianOutcome, JacobianState, ModelSummary,

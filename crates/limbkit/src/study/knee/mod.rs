@@ -4,7 +4,9 @@
 //! Files: [`spec`] (the study file, [`load`]), [`gait`] (the `[gait]` and `[demand]` sections),
 //! [`drive`] (the drive along the gait and the verdict), [`drive_report`] (its tables and plots),
 //! [`pipeline`] ([`run()`], the steps), [`outcome`] (what it returns), [`report`] (tables, figures, output
-//! files), [`rows`](mod@rows) (the reproduce rows).
+//! files), [`rows`](mod@rows) (the reproduce rows), [`mjcf`] (the designed knee as a MuJoCo
+//! model, its loop closed by an equality constraint), [`sto`] (the drive over the cycle as
+//! OpenSim storage files).
 //!
 //! Data flow: study file → [`load`] → [`run()`] with the bytes of a user's gait files
 //! ([`GaitBytes`]: `file`, `moment_file`, `force_file`), if the study names them (the library
@@ -49,11 +51,13 @@ pub mod design;
 pub mod drive;
 pub mod drive_report;
 pub mod gait;
+pub mod mjcf;
 pub mod outcome;
 pub mod pipeline;
 pub mod report;
 pub mod rows;
 pub mod spec;
+pub mod sto;
 
 pub use drive::{DriveReport, NotChecked, WalkVerdict};
 pub use gait::{DemandSection, GaitBytes, GaitInput, GaitSection, MomentChoice, MomentCurve};

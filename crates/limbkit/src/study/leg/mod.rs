@@ -47,6 +47,7 @@
 //! * `drive_optimization.rs`: [`LegCase::optimize_drive`] and [`DriveOptimization`];
 //! * `optimization.rs`: [`LegCase::optimize`] and [`LegOptimization`];
 //! * `report.rs`: tables, figures, `report.html`;
+//! * `sto.rs`: [`LegSimulation::add_sto`], the trace as OpenSim storage files;
 //! * `tune.rs`: [`LegCase::tune`], PID gains for the simulated plant ([`TuneSpec`],
 //!   [`TuneOutcome`]);
 //! * `rows.rs`: the `limbkit reproduce` rows ([`rows()`]).
@@ -61,6 +62,7 @@ mod report;
 pub mod rows;
 mod simulation;
 mod spec;
+mod sto;
 mod tune;
 
 pub use case::{Design, DriveMotor, InfillPair, LegCase};
