@@ -47,4 +47,7 @@ pub(crate) enum Command {
     /// Leg energy study: DC motors under PID, energy per gait cycle, infill optimisation,
     /// battery life (seed 001 Sections 5-8).
     Leg(crate::cmd::leg::LegArgs),
+    /// The local web app: four-bar, cycloid, knee study and leg energy pages over a JSON API
+    /// (`/api/v1/...`, the same documents as `--format json`), on 127.0.0.1:8765 by default.
+    Serve(crate::cmd::serve::ServeArgs),
 }
