@@ -14,13 +14,14 @@ const FIELDS = [
   ['bore_diameter', 'bore ⌀', 'mm'], ['min_web', 'minimum web', 'mm'],
 ];
 const POINTS = 720;
+let disc = {}; // the built-in study's [disc] table (Table 4), for the placeholders
 let state = urlState.read(Object.fromEntries(FIELDS.map(([k]) => [k, ''])));
 
 for (const [key, label, unit] of FIELDS) {
   const input = el('input', { type: 'text', id: `f-${key}`, name: key, placeholder: unit === 'count' ? 'study value' : `study value (${unit})` });
   input.value = state[key];
   input.addEventListener('change', () => { state[key] = input.value.trim(); run(); });
-  $('params').append(el('label', { class: 'row' }, label, input, el('span', { class: 'unit' }, unit === 'count' ? '' : `e.g. 1.4 ${unit}`)));
+  $('params').append(el('label', { class: 'row' }, label, input, el('span', { class: 'unit' }, unit === 'count' ? '' : unit)));
 }
 $('params').addEventListener('submit', e => { e.preventDefault(); run(); });
 $('run').addEventListener('click', () => run());
@@ -40,7 +41,9 @@ function body() {
 async function run() {
   urlState.write(state);
   $('status').className = 'banner'; $('status').textContent = 'designing…';
-  const r = await api('/api/v1/cycloid/design', body(), { files: true });
+  // Files only for a valid disc (the library exports no invalid one): a second request then.
+  let r = await api('/api/v1/cycloid/design', body());
+  if (r.ok && r.json.valid) r = await api('/api/v1/cycloid/design', body(), { files: true });
   if (!r.ok) {
     showError($('error'), r.json.error);
     $('status').className = 'banner bad'; $('status').textContent = 'not a disc: see the message';
@@ -81,18 +84,18 @@ function renderFindings(findings) {
 
 function drawProfile(d) {
   const svg = $('disc');
-  svg.hidden = false;
+  svg.removeAttribute('hidden');
   $('disc-img').hidden = true;
   svg.replaceChildren();
   const pts = d.profile ?? [];
   if (!pts.length) return;
-  const R = Math.max(...pts.map(p => Math.hypot(p[1], p[2]))) * 1.15;
+  const R = Math.max(...pts.map(p => Math.hypot(p[1], p[2]))) * 1.3;
   svg.setAttribute('viewBox', `${-R} ${-R} ${2 * R} ${2 * R}`);
   const w = R / 200;
   svgEl('path', { id: 'profile', d: 'M' + pts.map(p => `${p[1].toFixed(4)},${(-p[2]).toFixed(4)}`).join('L') + 'Z', fill: d.valid ? '#e8f0fa' : '#fbe7e6', stroke: d.valid ? '#1f6fb2' : '#b3261e', 'stroke-width': 1.5 * w }, svg);
   svgEl('circle', { cx: 0, cy: 0, r: 2 * w, fill: '#17324d' }, svg);
-  const t = svgEl('text', { x: -R + 8 * w, y: -R + 16 * w, 'font-size': 12 * w }, svg);
-  t.textContent = `profile, ${pts.length} points (mm)${d.valid ? '' : ': INVALID'}`;
+  const t = svgEl('text', { x: -R + 8 * w, y: -R + 16 * w, style: `font-size:${7 * w}px` }, svg);
+  t.textContent = `profile of Eqs 1–3, ${pts.length} points (mm)${d.valid ? '' : ': INVALID, not exported; the ring pins and output holes are drawn for a valid disc'}`;
 }
 
 async function downloads(id, valid) {
@@ -105,8 +108,13 @@ async function downloads(id, valid) {
     // the library's own drawing: profile, ring pins, output holes, bore
     $('disc-img').src = fileUrl(id, 'disc.svg');
     $('disc-img').hidden = false;
-    $('disc').hidden = true;
+    $('disc').setAttribute('hidden', '');
   }
 }
 
-run().catch(e => showError($('error'), String(e)));
+async function init() {
+  disc = (await (await fetch('/api/v1/cycloid/design/default')).json()).disc ?? {};
+  for (const [k] of FIELDS) if (disc[k] !== undefined) $(`f-${k}`).placeholder = `${disc[k]} (Table 4)`;
+  await run();
+}
+init().catch(e => showError($('error'), String(e)));

@@ -35,7 +35,7 @@ function changed(key, value) {
   request(performance.now());
 }
 
-for (const k of ['branch', 'knee_link']) $(k).addEventListener('change', () => changed(k, $(k).value));
+for (const k of ['branch', 'knee_link', 'knee_flexion']) $(k).addEventListener('change', () => changed(k, $(k).value));
 $('phase-range').addEventListener('input', () => { $('phase').value = $('phase-range').value; changed('phase', $('phase-range').value); });
 $('phase').addEventListener('change', () => { $('phase-range').value = $('phase').value; changed('phase', $('phase').value); });
 $('cycle').addEventListener('input', () => { pose = Number($('cycle').value); drawPose(); });
@@ -46,7 +46,7 @@ export function body(s) {
   const theta1 = Array.from({ length: N }, (_, k) => `${(Number(s.phase) + 360 * k / N).toFixed(4)} deg`);
   return {
     r1: `${s.r1} mm`, r2: `${s.r2} mm`, r3: `${s.r3} mm`, rb: `${s.rb} mm`, theta0: `${s.theta0} deg`,
-    branch: s.branch, knee_link: s.knee_link, theta1,
+    branch: s.branch, knee_link: s.knee_link, knee_flexion: s.knee_flexion, theta1,
   };
 }
 
@@ -170,11 +170,11 @@ function drawPose() {
   for (const [name, P] of Object.entries(j)) {
     if (!P) continue;
     svgEl('circle', { id: `joint-${name}`, cx: P[0], cy: -P[1], r: 3.2 * s, fill: '#fff', stroke: '#17324d', 'stroke-width': 1.5 * s, 'data-x-mm': P[0], 'data-y-mm': P[1] }, svg);
-    const t = svgEl('text', { x: P[0] + 5 * s, y: -P[1] - 5 * s, 'font-size': 12 * s }, svg);
+    const t = svgEl('text', { x: P[0] + 5 * s, y: -P[1] - 5 * s, style: `font-size:${9 * s}px` }, svg);
     t.textContent = name;
   }
   if (!p.assembled) {
-    const t = svgEl('text', { x: x0 + 6 * s, y: y0 + 16 * s, 'font-size': 14 * s, fill: '#b3261e', id: 'not-assembled' }, svg);
+    const t = svgEl('text', { x: x0 + 6 * s, y: y0 + 16 * s, style: `font-size:${10 * s}px`, fill: '#b3261e', id: 'not-assembled' }, svg);
     t.textContent = `does not assemble at θ1 = ${fmt(p.theta1 * DEG, 'deg', 4)}`;
   }
   $('knee-angle').textContent = p.knee_angle === null ? 'not assembled' : fmt(p.knee_angle * DEG, 'deg', 4);
@@ -206,10 +206,10 @@ async function init() {
   const r = v => Number(v.toFixed(4));
   state = urlState.read({
     r1: r(L.r1_mm), r2: r(L.r2_mm), r3: r(L.r3_mm), rb: r(L.rb_mm), theta0: r(L.theta0_rad * DEG),
-    branch: d.json.branch, knee_link: d.json.knee_link, phase: 0, play: '1',
+    branch: d.json.branch, knee_link: d.json.knee_link, knee_flexion: 'cw', phase: 0, play: '1',
   });
   for (const k of ['r1', 'r2', 'r3', 'rb', 'theta0']) controls[k].set(state[k]);
-  $('branch').value = state.branch; $('knee_link').value = state.knee_link;
+  $('branch').value = state.branch; $('knee_link').value = state.knee_link; $('knee_flexion').value = state.knee_flexion;
   $('phase').value = state.phase; $('phase-range').value = state.phase;
   playing = state.play !== '0';
   $('play').textContent = playing ? 'pause' : 'play';

@@ -7,7 +7,7 @@ import { api, fmt, el, kvTable, showError, header, runFiles, fileUrl, fileToBase
 header('/knee');
 const $ = id => document.getElementById(id);
 for (const m of MOTORS) $('motors').append(el('option', { value: m }));
-let controller = null;
+let controller = null, defaults = null;
 
 /** `key = value` pairs (TOML-like, `;` or new lines between them) → an object. */
 function options(text) {
@@ -23,9 +23,10 @@ function options(text) {
   return out;
 }
 
-/** The request body: the study's tables that differ from the built-in study. */
+/** The request body: the built-in study (GET …/default) with this page's changes; a body is a
+ *  whole study file, so the page edits the default rather than sending a patch. */
 async function body() {
-  const b = {};
+  const b = structuredClone(defaults);
   const src = $('builtin').value;
   if (src === 'upload') {
     const f = $('file').files[0];
@@ -35,9 +36,9 @@ async function body() {
   } else if (src !== 'horst2019-s01' || $('gait-extra').value.trim()) {
     b.gait = { builtin: src, ...options($('gait-extra').value) };
   }
-  if ($('body_mass').value.trim()) b.demand = { body_mass: $('body_mass').value.trim() };
+  if ($('body_mass').value.trim()) b.demand.body_mass = $('body_mass').value.trim();
   if ($('motor').value.trim()) b.motor = { catalog: $('motor').value.trim() };
-  if ($('walk').value.trim()) b.drive = { walk: $('walk').value.trim() };
+  if ($('walk').value.trim()) b.drive.walk = $('walk').value.trim();
   return b;
 }
 
@@ -153,4 +154,11 @@ async function downloads(id) {
   for (const n of pngs) $('plots').append(el('div', {}, el('h3', {}, n), el('img', { class: 'plot', src: fileUrl(id, n), alt: n })));
 }
 
-document.body.dataset.ready = '1';
+async function init() {
+  defaults = await (await fetch('/api/v1/knee/study/default')).json();
+  $('body_mass').placeholder = defaults.demand.body_mass;
+  $('motor').placeholder = defaults.motor.catalog ?? '';
+  $('walk').placeholder = defaults.drive.walk;
+  document.body.dataset.ready = '1';
+}
+init().catch(e => showError($('error'), String(e)));

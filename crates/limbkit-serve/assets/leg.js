@@ -6,6 +6,7 @@ import { api, fmt, el, kvTable, urlState, showError, header, MOTORS } from '/ass
 header('/leg');
 const $ = id => document.getElementById(id);
 for (const m of MOTORS) $('motor').append(el('option', { value: m }, m));
+let defaults = null;
 let state = urlState.read({ infill1: 60, infill2: 60, ratio: 15, motor: 'ege_kucuk_2023', mode: 'load-disturbance' });
 
 function bind(key) {
@@ -24,14 +25,15 @@ for (const k of ['infill1', 'infill2', 'ratio', 'motor', 'mode']) bind(k);
 $('run').addEventListener('click', () => simulate());
 $('optimize').addEventListener('click', () => optimize());
 
-/** The study tables this page changes (everything else is the built-in seed 001 study). */
+/** The built-in seed 001 study (GET …/default) with this page's changes: a body is a whole
+ *  study file. Another motor than the study's preset drops the preset's overrides. */
 function body() {
-  return {
-    design: { infill: [Number(state.infill1), Number(state.infill2)] },
-    gearbox: { ratio: Number(state.ratio) },
-    motor: { preset: state.motor },
-    simulation: { mode: state.mode },
-  };
+  const b = structuredClone(defaults);
+  b.design.infill = [Number(state.infill1), Number(state.infill2)];
+  b.gearbox.ratio = Number(state.ratio);
+  if (state.motor !== defaults.motor.preset) b.motor = { preset: state.motor };
+  b.simulation.mode = state.mode;
+  return b;
 }
 
 async function simulate() {
@@ -70,7 +72,7 @@ async function simulate() {
 async function optimize() {
   $('opt').textContent = 'optimizing (exhaustive oracle and PSO repeats)…';
   $('optimize').disabled = true;
-  const r = await api('/api/v1/leg/optimize', {});
+  const r = await api('/api/v1/leg/optimize', body());
   $('optimize').disabled = false;
   if (!r.ok) { $('opt').textContent = r.json.error; return; }
   const o = r.json.optimum;
@@ -82,4 +84,8 @@ async function optimize() {
   ]);
 }
 
-simulate().catch(e => showError($('error'), String(e)));
+async function init() {
+  defaults = await (await fetch('/api/v1/leg/simulate/default')).json();
+  await simulate();
+}
+init().catch(e => showError($('error'), String(e)));

@@ -15,6 +15,9 @@
 //!   `/leg/optimize`, `/battery`: the command's body ([`routes`]); with `?files=1` the run's
 //!   output files (report, plots, CAD) are kept in memory ([`store`]) under the id sent back in
 //!   the `x-limbkit-run` header.
+//! - `GET {route}/default` of the study routes: the built-in study
+//!   (`Command::default_study`) as the JSON tables the route takes; the pages edit it and send
+//!   it back (a non-empty body is a whole study file, not a patch of the default).
 //! - `GET /api/v1/runs/{id}` (the file names) and `GET /api/v1/runs/{id}/files/{*name}`.
 //!
 //! Limits ([`limits`]): body caps (413), bounded concurrency (503 for the heavy routes when
@@ -26,7 +29,6 @@ pub mod limits;
 pub mod routes;
 pub mod store;
 
-mod api_shim;
 mod error;
 mod run;
 

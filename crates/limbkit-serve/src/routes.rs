@@ -1,6 +1,6 @@
 //! The router and its handlers.
 //!
-//! Every API route is one `limbkit::study::api::Command`: the handler checks the body's size
+//! Every API route is one [`limbkit::study::api::Command`]: the handler checks the body's size
 //! and JSON syntax, takes a concurrency permit, runs `run_value` on the blocking pool with a
 //! cancel flag that is raised when the client goes away, and answers with the run's JSON. The
 //! body is the command's own body (its flags as snake_case fields, or the study file's tables);
@@ -11,7 +11,6 @@
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use crate::api_shim::{Command, Files};
 use axum::Router;
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
@@ -20,6 +19,7 @@ use axum::http::{HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{MethodRouter, get, post};
 use base64::Engine;
+use limbkit::study::api::{Command, Files};
 
 use crate::error::ApiError;
 use crate::limits::fmt_bytes;
@@ -69,6 +69,9 @@ pub fn router(state: Arc<State>) -> Router {
             state.limits.small_body_bytes
         };
         r = r.route(path, api_route(cmd, cap));
+        if cmd.default_study().is_some() {
+            r = r.route(&format!("{path}/default"), get(move || default_study(cmd)));
+        }
     }
     r.fallback(|| async { ApiError::new(StatusCode::NOT_FOUND, "no such page or route") })
         .with_state(state)
@@ -76,6 +79,17 @@ pub fn router(state: Arc<State>) -> Router {
 
 async fn health() -> Response {
     json_response(r#"{"ok":true}"#.to_owned())
+}
+
+/// `GET {route}/default`: the command's built-in study as the JSON tables its POST takes.
+async fn default_study(cmd: Command) -> Response {
+    match run::default_tables(cmd) {
+        Some(Ok(v)) => json_response(v.to_string()),
+        Some(Err(e)) => ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, e).into_response(),
+        None => {
+            ApiError::new(StatusCode::NOT_FOUND, format!("{cmd} has no study file")).into_response()
+        }
+    }
 }
 
 async fn asset(Path(path): Path<String>) -> Response {

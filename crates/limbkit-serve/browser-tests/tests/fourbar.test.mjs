@@ -83,18 +83,25 @@ test('an invalid linkage is shown as such, not as a crash', async () => {
   const { page, errors } = await watchedPage(browser.context);
   await page.goto(`${URL_BASE}/fourbar?play=0`);
   await page.waitForSelector('body[data-ready="1"]');
-  // a crank longer than the other three links together never closes the loop
-  const resp = page.waitForResponse(r => r.url().endsWith('/api/v1/fourbar/analyze'));
-  await page.locator('#r1-range').fill('120');
+  // r2 = r3 = 2 mm: A and C stay at least |r1 − rb| = 36 mm apart, more than r2 + r3, so the
+  // loop never closes
+  let resp = page.waitForResponse(r => r.url().endsWith('/api/v1/fourbar/analyze'));
+  await page.locator('#r2-range').fill('2');
+  await resp;
+  resp = page.waitForResponse(r => r.url().endsWith('/api/v1/fourbar/analyze'));
+  await page.locator('#r3-range').fill('2');
   const r = await resp;
   assert.equal(r.status(), 400);
   const msg = (await r.json()).error;
   await page.waitForFunction(() => document.getElementById('status').classList.contains('bad'));
   assert.equal((await page.textContent('#error')).trim(), msg);
   await shot(page, 'fourbar-invalid');
-  // partly assembling: a long ground link; the page marks the poses where it does not assemble
-  await page.locator('#r1-range').fill('30');
-  await page.waitForFunction(() => !document.getElementById('status').classList.contains('bad'));
-  assert.deepEqual(errors.filter(e => !e.includes('400')), []);
+  // partly assembling (r2 = 40 mm, r3 = 2 mm): the poses where it does not close are marked
+  await page.locator('#r2-range').fill('40');
+  await page.waitForFunction(() => document.getElementById('status').classList.contains('warn'));
+  assert.match(await page.textContent('#status'), /does not assemble at \d+ of 50 crank angles/);
+  await shot(page, 'fourbar-partly');
+  // the browser logs the 400 response itself; nothing else may be logged
+  assert.deepEqual(errors.filter(e => !e.includes('status of 400')), []);
   await page.close();
 });

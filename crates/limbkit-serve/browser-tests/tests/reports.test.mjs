@@ -20,7 +20,9 @@ const RUNS = [
   ['fourbar-synthesize', ['fourbar', 'synthesize']],
   ['knee', ['knee', 'study']],
   ['leg-simulate', ['leg', 'simulate']],
-  ['leg-optimize', ['leg', 'optimize']],
+  // `leg optimize` in its default drive space writes CSVs and summary.json but no report.html;
+  // the paper space writes one.
+  ['leg-optimize-paper', ['leg', 'optimize', '--space', 'paper']],
 ];
 
 let browser;
