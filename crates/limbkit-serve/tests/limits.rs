@@ -139,3 +139,22 @@ fn unknown_runs_and_files_are_404() {
     assert!(r.error().contains("no stored run"));
     assert_eq!(get(&srv, "/api/v1/runs/0123").status, 404);
 }
+
+#[test]
+fn the_pages_motor_list_is_the_library_catalog() {
+    let (_, js) = limbkit_serve::assets::FILES
+        .iter()
+        .find(|(n, _)| *n == "common.js")
+        .unwrap();
+    let start = js.find("export const MOTORS = [").unwrap();
+    let list = &js[start..start + js[start..].find("];").unwrap()];
+    let mut page: Vec<&str> = list.split('\'').skip(1).step_by(2).collect();
+    let mut catalog: Vec<String> = limbkit::actuator::catalog::catalog()
+        .unwrap()
+        .into_iter()
+        .map(|m| m.id)
+        .collect();
+    page.sort_unstable();
+    catalog.sort_unstable();
+    assert_eq!(page, catalog);
+}
