@@ -3,12 +3,14 @@
 use clap::builder::TypedValueParser;
 use clap::{Args, Subcommand};
 use limbkit::optimize::engineering::Engineering;
+use limbkit::optimize::multi_testfns::MultiFunction;
 use limbkit::optimize::testfns::Function;
 use limbkit::optimize::{Control, Topology};
 use limbkit::study::bench::{self, BenchSpec, BenchTarget, Variant};
+use limbkit::study::pareto::{ParetoBench, bench as pareto};
 
 use crate::cli::common::{
-    Bar, CliError, Format, OutputArgs, cancel_flag, flag_name, named_values, print_table,
+    Bar, CliError, Format, OutputArgs, cancel_flag, finite, flag_name, named_values, print_table,
 };
 
 /// Arguments of `limbkit optimize`.
@@ -24,6 +26,34 @@ pub(crate) enum OptimizeCommand {
     /// Run the PSO on a test function or an engineering problem for seeds 0..S−1: per-seed best
     /// values, median, success rate and time per run.
     Bench(BenchArgs),
+    /// NSGA-II on a multi-objective test problem (ZDT1–3, DTLZ2): the front, its exact
+    /// hypervolume against the reference point (1.1 per objective) and its IGD against the
+    /// analytic front.
+    Pareto(ParetoArgs),
+}
+
+fn multi_problems() -> impl TypedValueParser<Value = MultiFunction> {
+    named_values(MultiFunction::ALL.map(|f| (f.name(), f.description().to_string())))
+}
+
+/// Arguments of `limbkit optimize pareto`.
+#[derive(Debug, Args)]
+pub(crate) struct ParetoArgs {
+    /// Test problem.
+    #[arg(long, value_parser = multi_problems())]
+    pub problem: MultiFunction,
+    /// Population size (even, at least 4).
+    #[arg(long, default_value_t = 100, allow_negative_numbers = true)]
+    pub population: usize,
+    /// Generations after the initial population.
+    #[arg(long, default_value_t = 250, allow_negative_numbers = true)]
+    pub generations: usize,
+    /// The run's seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Output format on stdout.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
 }
 
 fn functions() -> impl TypedValueParser<Value = Function> {
@@ -84,6 +114,7 @@ pub(crate) struct BenchArgs {
 pub(crate) fn run(args: &OptimizeArgs, quiet: bool) -> Result<(), CliError> {
     match &args.command {
         OptimizeCommand::Bench(b) => run_bench(b, quiet),
+        OptimizeCommand::Pareto(p) => run_pareto(p, quiet),
     }
 }
 
@@ -148,5 +179,45 @@ fn run_bench(a: &BenchArgs, quiet: bool) -> Result<(), CliError> {
             print_table(&out.summary_table());
         }
     }
+    Ok(())
+}
+
+fn run_pareto(a: &ParetoArgs, quiet: bool) -> Result<(), CliError> {
+    let spec = ParetoBench {
+        problem: a.problem,
+        population: a.population,
+        generations: a.generations,
+        seed: a.seed,
+    };
+    let control = Control::with_cancel(cancel_flag(quiet));
+    let out = pareto::run(&spec, control).map_err(with_flags)?;
+    match a.format {
+        Format::Json => print_json(&out)?,
+        Format::Table => {
+            outln!(
+                "{}: {} front points after {} generations ({} evaluations, {:.1} ms)",
+                out.problem,
+                out.front.len(),
+                out.generations,
+                out.evaluations,
+                out.elapsed_ms
+            );
+            outln!(
+                "hypervolume {:.6} against {:?} (analytic front {:.6}); IGD {:.6}",
+                out.hypervolume,
+                out.reference_point,
+                out.hypervolume_true_front,
+                out.igd
+            );
+        }
+    }
+    Ok(())
+}
+
+/// One JSON document on stdout, refused if it holds a non-finite number.
+fn print_json<T: serde::Serialize>(value: &T) -> Result<(), CliError> {
+    finite(value)?;
+    let s = serde_json::to_string_pretty(value).map_err(|e| CliError::Internal(e.to_string()))?;
+    outln!("{s}");
     Ok(())
 }

@@ -6,8 +6,8 @@
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum OptimizeError {
-    /// A PSO or search setting is out of range.
-    #[error("invalid PSO setting {field} = {value}: {reason}")]
+    /// A PSO, NSGA-II or search setting is out of range.
+    #[error("invalid optimiser setting {field} = {value}: {reason}")]
     Setting {
         /// The setting (`particles`, `chi`, `velocity_clamp`, …).
         field: &'static str,

@@ -53,6 +53,9 @@
 //! * [`exhaustive`]: brute-force oracle for small discrete spaces (parallel, deterministic).
 //! * [`testfns`]: sphere, Rosenbrock, Rastrigin, Ackley, Griewank, optionally shifted.
 //! * [`engineering`]: pressure vessel, welded beam, tension/compression spring.
+//! * [`multi`], [`nsga2`], [`indicators`], [`multi_testfns`]: several objectives: the
+//!   [`MultiProblem`] trait, NSGA-II ([`Nsga2`], Deb et al. 2002) with constrained domination,
+//!   the exact 2-/3-objective hypervolume and IGD, ZDT1–3 and DTLZ2 with their analytic fronts.
 //! * [`error`]: the error type ([`OptimizeError`]).
 //!
 //! The `limbkit optimize bench` runs (per-seed results, timing, output files) are a study:
@@ -108,6 +111,10 @@
 pub mod engineering;
 pub mod error;
 pub mod exhaustive;
+pub mod indicators;
+pub mod multi;
+pub mod multi_testfns;
+pub mod nsga2;
 pub mod outcome;
 pub mod problem;
 pub mod pso;
@@ -117,6 +124,9 @@ pub mod testfns;
 
 pub use error::OptimizeError;
 pub use exhaustive::{Exhaustive, ExhaustiveOutcome};
+pub use indicators::{hypervolume, igd};
+pub use multi::MultiProblem;
+pub use nsga2::{Individual, Nsga2, Nsga2Outcome};
 pub use outcome::{History, Outcome, Status};
 pub use problem::{Evaluation, FnProblem, Problem};
 pub use pso::{
