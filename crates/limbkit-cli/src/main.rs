@@ -69,5 +69,6 @@ fn run(cli: cli::Cli) -> Result<(), CliError> {
         Command::Knee(a) => cmd::knee::run(&a, cli.quiet),
         Command::Leg(a) => cmd::leg::run(&a, cli.quiet),
         Command::Motor(a) => cmd::motor::run(&a),
+        Command::Sweep(a) => cmd::sweep::run(&a, cli.quiet),
     }
 }

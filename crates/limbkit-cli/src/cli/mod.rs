@@ -47,4 +47,7 @@ pub(crate) enum Command {
     /// Leg energy study: DC motors under PID, energy per gait cycle, infill optimisation,
     /// battery life (seed 001 Sections 5-8).
     Leg(crate::cmd::leg::LegArgs),
+    /// Design sweeps over study-file values (grid or Latin hypercube): plan, run in shards
+    /// (Slurm job arrays), merge into CSV/Parquet with a Pareto front over the cases.
+    Sweep(crate::cmd::sweep::SweepArgs),
 }

@@ -11,3 +11,4 @@ pub(crate) mod leg;
 pub(crate) mod motor;
 pub(crate) mod optimize;
 pub(crate) mod reproduce;
+pub(crate) mod sweep;

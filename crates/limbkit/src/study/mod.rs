@@ -17,6 +17,8 @@
 //!   battery life (seed 001 Sections 5–8, Tables 3–7).
 //! * [`row`]: a reproduce row (paper value, limbkit value, tolerance, status), shared by all.
 //! * [`reproduce`]: runs every built-in paper study and compares with the printed values.
+//! * [`pareto`]: Pareto fronts by NSGA-II (`limbkit optimize pareto`).
+//! * [`sweep`]: design sweeps over study-file values: plan, shards (Slurm job arrays), merge.
 
 pub mod battery;
 pub mod bench;
@@ -27,8 +29,10 @@ pub mod fourbar;
 pub mod gait;
 pub mod knee;
 pub mod leg;
+pub mod pareto;
 pub mod reproduce;
 pub mod row;
+pub mod sweep;
 
 /// The text of a study file and where it came from.
 #[derive(Debug, Clone, PartialEq, Eq)]
