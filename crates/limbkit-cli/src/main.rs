@@ -70,5 +70,6 @@ fn run(cli: cli::Cli) -> Result<(), CliError> {
         Command::Leg(a) => cmd::leg::run(&a, cli.quiet),
         Command::Motor(a) => cmd::motor::run(&a),
         Command::Serve(a) => cmd::serve::run(&a),
+        Command::Sweep(a) => cmd::sweep::run(&a, cli.quiet),
     }
 }

@@ -50,4 +50,7 @@ pub(crate) enum Command {
     /// The local web app: four-bar, cycloid, knee study and leg energy pages over a JSON API
     /// (`/api/v1/...`, the same documents as `--format json`), on 127.0.0.1:8765 by default.
     Serve(crate::cmd::serve::ServeArgs),
+    /// Design sweeps over study-file values (grid or Latin hypercube): plan, run in shards
+    /// (Slurm job arrays), merge into CSV/Parquet with a Pareto front over the cases.
+    Sweep(crate::cmd::sweep::SweepArgs),
 }

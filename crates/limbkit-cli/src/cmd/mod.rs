@@ -12,3 +12,4 @@ pub(crate) mod motor;
 pub(crate) mod optimize;
 pub(crate) mod reproduce;
 pub(crate) mod serve;
+pub(crate) mod sweep;
