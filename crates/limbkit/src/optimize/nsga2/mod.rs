@@ -18,6 +18,6 @@ pub mod run;
 pub mod settings;
 pub mod sort;
 
-pub use run::{GenerationRecord, Individual, Nsga2Outcome};
+pub use run::{Archived, GenerationRecord, Individual, Nsga2Outcome};
 pub use settings::{Nsga2, Nsga2Builder};
 pub use sort::{constrained_dominates, non_dominated};

@@ -62,6 +62,17 @@ pub struct GenerationRecord {
     pub hypervolume: Option<f64>,
 }
 
+/// One evaluated design as the archive keeps it ([`Nsga2Builder::archive`](super::Nsga2Builder::archive)).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Archived {
+    /// Generation the design was made in (0 = the initial population).
+    pub generation: usize,
+    /// Objective values f_j(x) (+∞ where the problem gave a non-finite value).
+    pub f: Vec<f64>,
+    /// Every constraint met and every value finite.
+    pub feasible: bool,
+}
+
 /// The result of a run.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Nsga2Outcome {
@@ -80,6 +91,11 @@ pub struct Nsga2Outcome {
     pub population: Vec<Individual>,
     /// Per-generation records.
     pub history: Vec<GenerationRecord>,
+    /// Every evaluated design's objectives, in evaluation order (empty unless archiving).
+    pub archive: Vec<Archived>,
+    /// Per generation (entry 0: the initial population), the objective vectors of the feasible
+    /// first front of the surviving population (empty unless archiving).
+    pub fronts: Vec<Vec<Vec<f64>>>,
     /// Wall time of the run (not part of the deterministic result).
     #[serde(skip)]
     pub elapsed: Duration,
@@ -168,6 +184,9 @@ struct Run<'p, P: ?Sized> {
     parallel: bool,
     evaluations: u64,
     history: Vec<GenerationRecord>,
+    generation: usize,
+    archive: Vec<Archived>,
+    fronts: Vec<Vec<Vec<f64>>>,
 }
 
 impl<'p, P: MultiProblem + ?Sized> Run<'p, P> {
@@ -215,6 +234,9 @@ impl<'p, P: MultiProblem + ?Sized> Run<'p, P> {
             parallel: s.parallelism == Parallelism::Parallel,
             evaluations: 0,
             history: Vec::new(),
+            generation: 0,
+            archive: Vec::new(),
+            fronts: Vec::new(),
         }
     }
 
@@ -270,6 +292,13 @@ impl<'p, P: MultiProblem + ?Sized> Run<'p, P> {
             } else {
                 e.violation.max(f64::MIN_POSITIVE)
             };
+            if self.s.archive {
+                self.archive.push(Archived {
+                    generation: self.generation,
+                    f: fi.to_vec(),
+                    feasible: e.feasible,
+                });
+            }
         }
     }
 
@@ -390,6 +419,14 @@ impl<'p, P: MultiProblem + ?Sized> Run<'p, P> {
                 .collect();
             hypervolume(&pts, r).unwrap_or(0.0)
         });
+        if self.s.archive {
+            let rows = self.front_rows();
+            self.fronts.push(
+                rows.iter()
+                    .map(|&i| self.f[i * self.m..(i + 1) * self.m].to_vec())
+                    .collect(),
+            );
+        }
         self.history.push(GenerationRecord {
             generation,
             evaluations: self.evaluations,
@@ -422,6 +459,7 @@ impl<'p, P: MultiProblem + ?Sized> Run<'p, P> {
                 break;
             }
             generation += 1;
+            self.generation = generation;
             self.offspring();
             self.evaluate(self.n);
             self.survive();
@@ -451,6 +489,8 @@ impl<'p, P: MultiProblem + ?Sized> Run<'p, P> {
             population: (0..self.n).map(|i| self.individual(i)).collect(),
             front,
             history: self.history,
+            archive: self.archive,
+            fronts: self.fronts,
             elapsed: t0.elapsed(),
         }
     }

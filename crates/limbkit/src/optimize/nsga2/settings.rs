@@ -17,6 +17,7 @@ pub struct Nsga2 {
     pub(super) parallelism: Parallelism,
     pub(super) feasibility_tolerance: f64,
     pub(super) hypervolume_reference: Option<Vec<f64>>,
+    pub(super) archive: bool,
 }
 
 impl Default for Nsga2 {
@@ -34,6 +35,7 @@ impl Default for Nsga2 {
             parallelism: Parallelism::Auto,
             feasibility_tolerance: 0.0,
             hypervolume_reference: None,
+            archive: false,
         }
     }
 }
@@ -129,6 +131,16 @@ impl Nsga2Builder {
     /// generation (2 or 3 objectives); default none.
     pub fn hypervolume_reference(mut self, r: Option<Vec<f64>>) -> Self {
         self.s.hypervolume_reference = r;
+        self
+    }
+
+    /// Keep every evaluated design's objectives and each generation's feasible first front in
+    /// the outcome ([`crate::optimize::nsga2::Nsga2Outcome::archive`] and
+    /// [`crate::optimize::nsga2::Nsga2Outcome::fronts`]), for the scatter plots and the
+    /// hypervolume over generations of a study whose reference point is only known after the run;
+    /// default off. Recording draws no random number: the run is the same with or without it.
+    pub fn archive(mut self, on: bool) -> Self {
+        self.s.archive = on;
         self
     }
 
