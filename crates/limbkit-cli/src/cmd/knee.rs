@@ -1,6 +1,6 @@
 //! `limbkit knee study`: seed 000 end to end (gait target → four-bar synthesis → cycloid →
 //! torque chain → demand check → report and CAD files); `limbkit knee export-mjcf`: the designed
-//! knee as a MuJoCo model.
+//! knee as a MuJoCo model; `limbkit knee pareto`: the knee's trade-offs as a Pareto front.
 
 use std::path::{Path, PathBuf};
 
@@ -10,8 +10,8 @@ use limbkit::study::knee;
 use limbkit::units::{Dimension, Time};
 
 use crate::cli::common::{
-    Bar, CliError, Format, OutputArgs, print_table, quantity_flag, read_input, relative_to_study,
-    study_source,
+    Bar, CliError, Format, OutputArgs, cancel_flag, print_table, quantity_flag, read_input,
+    relative_to_study, study_source,
 };
 
 /// Arguments of `limbkit knee`.
@@ -35,6 +35,23 @@ pub(crate) enum KneeCommand {
     /// links with the designed dimensions, the loop closed by an equality `connect`, the crank
     /// driven by the motor through the cycloid and belt ratios, the shank on the knee link.
     ExportMjcf(ExportMjcfArgs),
+    /// The knee's trade-offs as a Pareto front (NSGA-II): the four-bar's free dimensions, the
+    /// belt ratio (`[belt] ratios`) and the motor (`[pareto] motors`), against 2 or 3 of energy
+    /// per stride, peak torque utilisation, knee tracking error and device mass (`[pareto]
+    /// objectives`).
+    #[command(
+        after_help = "The objectives, NSGA-II settings, motors and mass model are the study file's [pareto] section (see `limbkit knee study --print-default`).\nWith --out: front.csv (each design with its objectives), studies/<point>.toml (the study pinned to that design: `limbkit knee pareto studies/p01.toml` re-evaluates it), evaluated.csv, scatter_<a>_<b>.svg/png for each pair of objectives, hypervolume.svg/png, summary.json, report.html.\nExample: limbkit knee pareto my_knee.toml --out knee_front/"
+    )]
+    Pareto(ParetoArgs),
+}
+
+/// Arguments of `limbkit knee pareto`.
+#[derive(Debug, Args)]
+pub(crate) struct ParetoArgs {
+    /// Study file (TOML) with its `[pareto]` section. Without it, the built-in seed 000 case.
+    pub study: Option<PathBuf>,
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `limbkit knee export-mjcf`.
@@ -70,37 +87,106 @@ pub(crate) fn run(args: &KneeArgs, quiet: bool) -> Result<(), CliError> {
     match &args.command {
         KneeCommand::Study(a) => study(a, quiet),
         KneeCommand::ExportMjcf(a) => export_mjcf(a, quiet),
+        KneeCommand::Pareto(a) => pareto(a, quiet),
     }
+}
+
+/// A study file with the files it names, read relative to it.
+struct Loaded {
+    src: limbkit::study::StudySource,
+    study: knee::KneeStudy,
+    file: Option<Vec<u8>>,
+    moment_file: Option<Vec<u8>>,
+    force_file: Option<Vec<u8>>,
+}
+
+impl Loaded {
+    /// Loads the study at `path` (or the default), with `motor` replacing `[motor]`, and reads
+    /// the motor and gait files it names.
+    fn new(path: Option<&Path>, motor: Option<&str>) -> Result<Self, CliError> {
+        let src = study_source(path, "knee", knee::DEFAULT_STUDY)?;
+        let mut study = knee::load(&src)?;
+        if let Some(m) = motor {
+            study.motor = knee::MotorSection::catalog(m);
+        }
+        if let Some(f) = study.motor.file.clone() {
+            let p = relative_to_study(path, &f);
+            let bytes = read_input(&p, "motor.file")?;
+            let text = String::from_utf8(bytes).map_err(|_| {
+                CliError::Input(format!("motor.file: {} is not UTF-8 text", p.display()))
+            })?;
+            study.motor.attach_file(&text, &p.display().to_string())?;
+        }
+        let g = &study.gait;
+        let file = gait_bytes(path, "file", g.file.as_deref())?;
+        let moment_file = gait_bytes(path, "moment_file", g.moment_file.as_deref())?;
+        let force_file = gait_bytes(path, "force_file", g.force_file.as_deref())?;
+        Ok(Self {
+            src,
+            study,
+            file,
+            moment_file,
+            force_file,
+        })
+    }
+
+    fn bytes(&self) -> knee::GaitBytes<'_> {
+        knee::GaitBytes {
+            file: self.file.as_deref(),
+            moment_file: self.moment_file.as_deref(),
+            force_file: self.force_file.as_deref(),
+        }
+    }
+}
+
+/// `knee pareto`: the front, its files with `--out`, a table or JSON.
+fn pareto(args: &ParetoArgs, quiet: bool) -> Result<(), CliError> {
+    let l = Loaded::new(args.study.as_deref(), None)?;
+    args.output.precheck()?;
+    let cancel = cancel_flag(quiet);
+    let out = knee::run_pareto(
+        &l.study,
+        &l.src.text,
+        &l.src.name,
+        l.bytes(),
+        &Bar::new(quiet),
+        Some(cancel),
+    )?;
+    if args.output.out.is_some() {
+        let files =
+            limbkit::study::pareto::front::outputs(&out, Vec::new(), &l.src.name, &l.src.text)?;
+        args.output.write(&files)?;
+    }
+    match args.output.format {
+        Format::Json => args.output.print_json(&out)?,
+        Format::Table => {
+            outln!(
+                "knee pareto: {} ({} designs on the front, {} evaluated, {} feasible)",
+                l.src.name,
+                out.front.len(),
+                out.evaluated,
+                out.feasible
+            );
+            print_table(&out.front_table(Some(5)));
+            outln!(
+                "hypervolume {} (normalised to the front's ideal and nadir, reference {})",
+                limbkit::report::fmt_num(out.hypervolume, 4),
+                limbkit::study::pareto::front::REFERENCE
+            );
+            for n in &out.notes {
+                outln!("- {n}");
+            }
+        }
+    }
+    Ok(())
 }
 
 /// `knee export-mjcf`: the study as `knee study` runs it (without `--out`), then the designed
 /// knee as MJCF on stdout.
 fn export_mjcf(args: &ExportMjcfArgs, quiet: bool) -> Result<(), CliError> {
-    let src = study_source(args.study.as_deref(), "knee", knee::DEFAULT_STUDY)?;
-    let mut study = knee::load(&src)?;
-    if let Some(m) = &args.motor {
-        study.motor = knee::MotorSection::catalog(m);
-    }
-    if let Some(f) = study.motor.file.clone() {
-        let p = relative_to_study(args.study.as_deref(), &f);
-        let bytes = read_input(&p, "motor.file")?;
-        let text = String::from_utf8(bytes).map_err(|_| {
-            CliError::Input(format!("motor.file: {} is not UTF-8 text", p.display()))
-        })?;
-        study.motor.attach_file(&text, &p.display().to_string())?;
-    }
-    let path = args.study.as_deref();
-    let g = &study.gait;
-    let file = gait_bytes(path, "file", g.file.as_deref())?;
-    let moment_file = gait_bytes(path, "moment_file", g.moment_file.as_deref())?;
-    let force_file = gait_bytes(path, "force_file", g.force_file.as_deref())?;
-    let bytes = knee::GaitBytes {
-        file: file.as_deref(),
-        moment_file: moment_file.as_deref(),
-        force_file: force_file.as_deref(),
-    };
-    let out = knee::run(&study, bytes, &Bar::new(quiet))?;
-    let motor = study.motor.spec()?;
+    let l = Loaded::new(args.study.as_deref(), args.motor.as_deref())?;
+    let out = knee::run(&l.study, l.bytes(), &Bar::new(quiet))?;
+    let motor = l.study.motor.spec()?;
     out!("{}", knee::mjcf::export_mjcf(&out, &motor)?);
     Ok(())
 }
@@ -121,36 +207,15 @@ fn study(args: &StudyArgs, quiet: bool) -> Result<(), CliError> {
         out!("{}", knee::DEFAULT_STUDY);
         return Ok(());
     }
-    let src = study_source(args.study.as_deref(), "knee", knee::DEFAULT_STUDY)?;
-    let mut study = knee::load(&src)?;
+    let mut l = Loaded::new(args.study.as_deref(), args.motor.as_deref())?;
     if let Some(w) = &args.walk {
-        study.drive.walk = Time::from_si(quantity_flag("walk", w, Dimension::Time)?);
+        l.study.drive.walk = Time::from_si(quantity_flag("walk", w, Dimension::Time)?);
     }
-    if let Some(m) = &args.motor {
-        study.motor = knee::MotorSection::catalog(m);
-    }
-    if let Some(f) = study.motor.file.clone() {
-        let p = relative_to_study(args.study.as_deref(), &f);
-        let bytes = read_input(&p, "motor.file")?;
-        let text = String::from_utf8(bytes).map_err(|_| {
-            CliError::Input(format!("motor.file: {} is not UTF-8 text", p.display()))
-        })?;
-        study.motor.attach_file(&text, &p.display().to_string())?;
-    }
-    let path = args.study.as_deref();
-    let g = &study.gait;
-    let file = gait_bytes(path, "file", g.file.as_deref())?;
-    let moment_file = gait_bytes(path, "moment_file", g.moment_file.as_deref())?;
-    let force_file = gait_bytes(path, "force_file", g.force_file.as_deref())?;
     args.output.precheck()?;
-    let bytes = knee::GaitBytes {
-        file: file.as_deref(),
-        moment_file: moment_file.as_deref(),
-        force_file: force_file.as_deref(),
-    };
-    let out = knee::run(&study, bytes, &Bar::new(quiet))?;
+    let (src, study) = (&l.src, &l.study);
+    let out = knee::run(study, l.bytes(), &Bar::new(quiet))?;
     if args.output.out.is_some() {
-        let mut files = out.outputs(&src, args.output.force)?;
+        let mut files = out.outputs(src, args.output.force)?;
         // OpenSim storage files of the designed knee's drive (angles, torques, motor).
         out.add_sto(&mut files)?;
         args.output.write(&files)?;

@@ -47,4 +47,5 @@ markers!(
     Temperature,
     ThermalResistance,
     HeatCapacity,
+    LinearDensity,
 );

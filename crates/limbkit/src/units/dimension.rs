@@ -73,6 +73,8 @@ pub enum Dimension {
     ThermalResistance,
     /// Heat capacity (energy per temperature difference). SI: J/K.
     HeatCapacity,
+    /// Mass per length (of a bar or a tube). SI: kg/m.
+    LinearDensity,
 }
 
 const DEG: f64 = PI / 180.0;
@@ -82,7 +84,7 @@ pub const CELSIUS_ZERO_K: f64 = 273.15;
 
 impl Dimension {
     /// Every dimension, in a stable order (used by tests and error messages).
-    pub const ALL: [Dimension; 28] = [
+    pub const ALL: [Dimension; 29] = [
         Dimension::Ratio,
         Dimension::Length,
         Dimension::Angle,
@@ -111,6 +113,7 @@ impl Dimension {
         Dimension::Temperature,
         Dimension::ThermalResistance,
         Dimension::HeatCapacity,
+        Dimension::LinearDensity,
     ];
 
     /// Human name of the dimension, as used in error messages ("a length").
@@ -144,6 +147,7 @@ impl Dimension {
             Dimension::Temperature => "temperature",
             Dimension::ThermalResistance => "thermal resistance",
             Dimension::HeatCapacity => "heat capacity",
+            Dimension::LinearDensity => "mass per length",
         }
     }
 
@@ -269,6 +273,9 @@ impl Dimension {
             Dimension::ThermalResistance => &[("K/W", 1.0), ("°C/W", 1.0), ("degC/W", 1.0)],
             Dimension::HeatCapacity => {
                 &[("J/K", 1.0), ("kJ/K", 1e3), ("J/°C", 1.0), ("J/degC", 1.0)]
+            }
+            Dimension::LinearDensity => {
+                &[("kg/m", 1.0), ("g/m", 1e-3), ("g/mm", 1.0), ("g/cm", 0.1)]
             }
         }
     }

@@ -32,9 +32,9 @@ pub use dimension::{CELSIUS_ZERO_K, Dimension, dimension_of};
 pub use parse::{UnitError, parse_list, parse_quantity, to_unit};
 pub use quantity::{
     Acceleration, Angle, AngularAcceleration, AngularSpeed, BackEmfConstant, Charge, Current,
-    Energy, Force, Frequency, HeatCapacity, Inductance, Inertia, Length, LinearStiffness, Mass,
-    Power, Quantity, Ratio, Resistance, RotationalStiffness, Speed, SpeedConstant, Temperature,
-    ThermalResistance, Time, Torque, TorqueConstant, Voltage,
+    Energy, Force, Frequency, HeatCapacity, Inductance, Inertia, Length, LinearDensity,
+    LinearStiffness, Mass, Power, Quantity, Ratio, Resistance, RotationalStiffness, Speed,
+    SpeedConstant, Temperature, ThermalResistance, Time, Torque, TorqueConstant, Voltage,
 };
 
 #[cfg(test)]
@@ -132,6 +132,9 @@ mod tests {
         ok("0.21 °C/W", ThermalResistance, 0.21);
         ok("159 J/K", HeatCapacity, 159.0);
         ok("0.5 kJ/K", HeatCapacity, 500.0);
+        ok("0.3 kg/m", LinearDensity, 0.3);
+        ok("300 g/m", LinearDensity, 0.3);
+        ok("2 g/cm", LinearDensity, 0.2);
         ok("89 %", Ratio, 0.89);
         ok("0.89", Ratio, 0.89);
         ok("-0.32 rad", Angle, -0.32);

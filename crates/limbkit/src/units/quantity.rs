@@ -157,3 +157,5 @@ pub type Temperature = Quantity<dim::Temperature>;
 pub type ThermalResistance = Quantity<dim::ThermalResistance>;
 /// A heat capacity in J/K.
 pub type HeatCapacity = Quantity<dim::HeatCapacity>;
+/// A mass per length in kg/m (`"0.3 kg/m"`, `"300 g/m"`).
+pub type LinearDensity = Quantity<dim::LinearDensity>;

@@ -73,6 +73,19 @@ pub const CONSTRAINT_NAMES: [&str; 6] = [
     "drive: winding temperature over the walk <= limit",
 ];
 
+/// The drive figures of one linkage, the objectives `limbkit knee pareto` chooses from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DriveFigures {
+    /// Battery energy per stride, regenerated energy returned at `[driver] regen_efficiency` (J).
+    pub energy_j: f64,
+    /// Peak motor torque over the motor's peak torque (1; +∞ when the motor gives no limit).
+    pub torque_utilisation: f64,
+    /// Largest range-of-motion coverage error of the schedule (rad).
+    pub rom_error_max_rad: f64,
+    /// RMS of the coverage error over the gait samples (rad).
+    pub rom_error_rms_rad: f64,
+}
+
 /// The drive of a candidate linkage, reduced to the objective and the constraints.
 #[derive(Debug, Clone)]
 pub struct DriveObjective {
@@ -189,9 +202,10 @@ impl DriveObjective {
         })
     }
 
-    /// The objective (J) and constraints of linkage `kl`, or `None` where the drive cannot
-    /// follow the gait (no schedule, or the cycle cannot be built).
-    fn drive(&self, kl: &KneeLinkage, g: &mut [f64]) -> Option<f64> {
+    /// The drive figures and constraints ([`CONSTRAINT_NAMES`], written into `g`) of linkage
+    /// `kl`, or `None` where the drive cannot follow the gait (no schedule, or the cycle cannot
+    /// be built).
+    pub(super) fn figures(&self, kl: &KneeLinkage, g: &mut [f64]) -> Option<DriveFigures> {
         let sched = schedule(
             kl,
             &self.time,
@@ -242,7 +256,24 @@ impl DriveObjective {
             }
             _ => -1.0,
         };
-        Some(cycle.stride_energy().battery_j(self.regen_efficiency))
+        Some(DriveFigures {
+            energy_j: cycle.stride_energy().battery_j(self.regen_efficiency),
+            torque_utilisation: worst[0] / self.limit[0],
+            rom_error_max_rad: sched.rom_error_max_rad,
+            rom_error_rms_rad: sched.rom_error_rms_rad,
+        })
+    }
+
+    /// The motor or the study gives a peak torque (the torque utilisation is then finite).
+    pub(super) fn has_torque_limit(&self) -> bool {
+        self.limit[0].is_finite()
+    }
+
+    /// The linkage of design x = (r1, r2, r3, rb, θ0, φ0) on the study's branch and knee map.
+    pub(super) fn linkage(&self, x: &[f64; N_VARIABLES]) -> Option<KneeLinkage> {
+        FourBar::new(x[0], x[1], x[2], x[3], x[4])
+            .ok()
+            .and_then(|fb| KneeLinkage::new(fb, self.branch, self.knee).ok())
     }
 }
 
@@ -261,10 +292,8 @@ impl DesignObjective for DriveObjective {
         if geometry.constraints[0] > 0.0 {
             return None;
         }
-        let kl = FourBar::new(x[0], x[1], x[2], x[3], x[4])
-            .ok()
-            .and_then(|fb| KneeLinkage::new(fb, self.branch, self.knee).ok())?;
-        let f = self.drive(&kl, g);
+        let kl = self.linkage(x)?;
+        let f = self.figures(&kl, g).map(|d| d.energy_j);
         if f.is_none() {
             g.fill(UNDRIVEN);
         }

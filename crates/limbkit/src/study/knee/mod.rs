@@ -53,6 +53,8 @@ pub mod drive_report;
 pub mod gait;
 pub mod mjcf;
 pub mod outcome;
+pub mod pareto;
+pub mod pareto_spec;
 pub mod pipeline;
 pub mod report;
 pub mod rows;
@@ -65,6 +67,8 @@ pub use outcome::{
     BeltOption, ChainRecord, DesignCheck, GaitRecord, KneeOutcome, PaperDesign, RomPoint,
     SynthesisSummary,
 };
+pub use pareto::run_pareto;
+pub use pareto_spec::{KneeObjective, KneeParetoSection};
 pub use pipeline::run;
 pub use rows::rows;
 pub use spec::{

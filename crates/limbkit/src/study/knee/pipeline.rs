@@ -218,23 +218,23 @@ fn run_one(
 
 /// Step 1: the gait target (a built-in curve or the user's recording, [`super::gait`]) as the
 /// fit's knee target, the knee moment curve and the body mass.
-struct GaitStep {
+pub(super) struct GaitStep {
     /// The gait input as read.
-    input: GaitInput,
+    pub(super) input: GaitInput,
     /// Knee moment curve (N·m/kg).
-    moment: MomentCurve,
+    pub(super) moment: MomentCurve,
     /// Body mass (kg).
-    mass: f64,
+    pub(super) mass: f64,
     /// Cycle time (s).
-    cycle_time: f64,
+    pub(super) cycle_time: f64,
     /// The input had no cycle time: the default was used.
-    cycle_time_assumed: bool,
+    pub(super) cycle_time_assumed: bool,
     /// The knee curve to fit.
-    target: KneeTarget,
+    pub(super) target: KneeTarget,
 }
 
 impl GaitStep {
-    fn new(study: &KneeStudy, gait_bytes: GaitBytes<'_>) -> Result<Self, Error> {
+    pub(super) fn new(study: &KneeStudy, gait_bytes: GaitBytes<'_>) -> Result<Self, Error> {
         let input = study.gait.load(gait_bytes)?;
         let moment = study.demand.moment_curve(&input)?;
         let mass = study.demand.body_mass.si();
@@ -256,19 +256,19 @@ impl GaitStep {
 
 /// Step 2: the cycloid and the chain: the disc's efficiency first (for the chain's torque),
 /// then its load case at the torque after the cycloid; the torque at the crank.
-struct DriveStep {
+pub(super) struct DriveStep {
     /// The cycloid with its load case.
-    cycloid: CycloidOutcome,
+    pub(super) cycloid: CycloidOutcome,
     /// The chain.
-    dt: Drivetrain,
+    pub(super) dt: Drivetrain,
     /// Torque after each element at the motor's peak torque, up to the crank (N·m).
-    to_crank: Vec<StageTorque>,
+    pub(super) to_crank: Vec<StageTorque>,
     /// Torque at the crank (N·m, magnitude).
-    crank_torque: f64,
+    pub(super) crank_torque: f64,
 }
 
 impl DriveStep {
-    fn new(study: &KneeStudy) -> Result<Self, Error> {
+    pub(super) fn new(study: &KneeStudy) -> Result<Self, Error> {
         let motor = study
             .motor
             .motor(study.driver.current_limit.map(crate::units::Current::si))?;
@@ -306,7 +306,7 @@ impl DriveStep {
 }
 
 /// The largest |demand| (N·m) in the synthesis's stance window and over the whole cycle.
-fn demand_peaks(study: &KneeStudy, load: CycleLoad<'_>) -> (f64, f64) {
+pub(super) fn demand_peaks(study: &KneeStudy, load: CycleLoad<'_>) -> (f64, f64) {
     let f = &study.fourbar;
     let stance = (f.stance[0].si(), f.stance[1].si());
     let CycleLoad { moment, mass, n } = load;
@@ -323,31 +323,23 @@ fn demand_peaks(study: &KneeStudy, load: CycleLoad<'_>) -> (f64, f64) {
 
 /// The synthesis's torque demand: the largest knee moment in the stance window (N·m), the
 /// torque at the crank (N·m) and the body mass (kg).
-struct Demand {
-    stance: f64,
-    crank_torque: f64,
-    mass: f64,
+pub(super) struct Demand {
+    pub(super) stance: f64,
+    pub(super) crank_torque: f64,
+    pub(super) mass: f64,
 }
 
-/// Step 3: the four-bar synthesis study on `target` with the stance torque constraint
-/// `demand.stance`/`demand.crank_torque`, the knee bearing's efficiency and, for objective
-/// `energy`, the drive as objective (`design_objective`).
-fn synthesis_step(
+/// The synthesis's settings from the study: the target, `[fourbar]`'s branch, knee map, crank
+/// sense, transmission limit, stance window and Grashof requirement, the knee bearing's
+/// efficiency, and the stance torque constraint `stance_demand`/`crank_torque` (N·m/N·m).
+pub(super) fn synthesis_spec(
     study: &KneeStudy,
     target: &KneeTarget,
-    demand: Demand,
-    design_objective: Option<Arc<dyn DesignObjective>>,
-    progress: &dyn Progress,
-) -> Result<(SynthesisSpec, SynthesisOutcome), Error> {
-    let Demand {
-        stance: stance_demand,
-        crank_torque,
-        mass,
-    } = demand;
+    stance_demand: f64,
+    crank_torque: f64,
+) -> SynthesisSpec {
     let f = &study.fourbar;
-    let bounds = f.bounds.si();
-    let pso = checked_optimizer(&bounds, &f.pso, "fourbar.")?;
-    let spec = SynthesisSpec {
+    SynthesisSpec {
         target: target.clone(),
         objective: f.objective,
         branch: f.branch,
@@ -366,19 +358,42 @@ fn synthesis_step(
         },
         efficiency: study.bearing.efficiency.si(),
         grashof: f.grashof,
-    };
-    let evaluator = |spec: &SynthesisSpec| {
-        Evaluator::new(spec.clone()).map_err(|e| {
-            at_key(
-                e,
-                &[
-                    ("stance", "fourbar.stance"),
-                    ("mu_min", "fourbar.mu_min"),
-                    ("efficiency", "bearing.efficiency"),
-                ],
-            )
-        })
-    };
+    }
+}
+
+/// The geometry's evaluator for `spec`, its errors named by the study file's keys.
+pub(super) fn evaluator(spec: &SynthesisSpec) -> Result<Evaluator, Error> {
+    Evaluator::new(spec.clone()).map_err(|e| {
+        at_key(
+            e,
+            &[
+                ("stance", "fourbar.stance"),
+                ("mu_min", "fourbar.mu_min"),
+                ("efficiency", "bearing.efficiency"),
+            ],
+        )
+    })
+}
+
+/// Step 3: the four-bar synthesis study on `target` with the stance torque constraint
+/// `demand.stance`/`demand.crank_torque`, the knee bearing's efficiency and, for objective
+/// `energy`, the drive as objective (`design_objective`).
+pub(super) fn synthesis_step(
+    study: &KneeStudy,
+    target: &KneeTarget,
+    demand: Demand,
+    design_objective: Option<Arc<dyn DesignObjective>>,
+    progress: &dyn Progress,
+) -> Result<(SynthesisSpec, SynthesisOutcome), Error> {
+    let Demand {
+        stance: stance_demand,
+        crank_torque,
+        mass,
+    } = demand;
+    let f = &study.fourbar;
+    let bounds = f.bounds.si();
+    let pso = checked_optimizer(&bounds, &f.pso, "fourbar.")?;
+    let spec = synthesis_spec(study, target, stance_demand, crank_torque);
     // Objective `energy` runs in two stages: the `rom` synthesis with `[fourbar.pso]`, then the
     // swarm over the drive (`[fourbar.drive_pso]`) started from its designs.
     let first = SynthesisSpec {
@@ -439,10 +454,10 @@ fn to_crank(dt: &Drivetrain, tau: f64) -> Result<Vec<StageTorque>, Error> {
 /// What the drive must do over one gait cycle: the knee moment curve (N·m/kg) × body mass,
 /// sampled at `n` equally spaced phases.
 #[derive(Clone, Copy)]
-struct CycleLoad<'a> {
-    moment: &'a MomentCurve,
-    mass: f64,
-    n: usize,
+pub(super) struct CycleLoad<'a> {
+    pub(super) moment: &'a MomentCurve,
+    pub(super) mass: f64,
+    pub(super) n: usize,
 }
 
 /// The cycle samples of a knee linkage on the constant-speed crank schedule

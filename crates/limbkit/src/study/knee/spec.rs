@@ -5,6 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::gait::{DemandSection, GaitSection};
+use super::pareto_spec::KneeParetoSection;
 use crate::actuator::catalog::{Field, MotorSpec, by_name};
 use crate::config::parse_toml;
 use crate::error::InvalidInput;
@@ -560,6 +561,10 @@ pub struct KneeStudy {
     /// Report settings.
     #[serde(default)]
     pub report: ReportSection,
+    /// `limbkit knee pareto`'s objectives and settings ([`super::pareto_spec`]); unused by the
+    /// study itself.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pareto: Option<KneeParetoSection>,
 }
 
 /// Parses a knee study file.
