@@ -78,3 +78,6 @@ pub use spec::{
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod pareto_tests;

@@ -561,10 +561,26 @@ pub fn run_pareto(
         .map_err(|e| at_pareto(e.into()))?;
     let out = settings.minimize_with(&pr, p.seed, Control { cancel, progress })?;
     if out.status == Status::NoFeasiblePoint {
+        let best = out
+            .population
+            .iter()
+            .min_by(|a, b| a.violation.total_cmp(&b.violation));
+        let violated: Vec<String> = best
+            .map(|b| {
+                b.g.iter()
+                    .enumerate()
+                    .filter(|(_, v)| **v > 0.0)
+                    .map(|(k, _)| pr.constraint_name(k))
+                    .collect()
+            })
+            .unwrap_or_default();
         return Err(InvalidInput::new(
             "pareto",
             format!("{} evaluations", out.evaluations),
-            "no design met every constraint: widen [fourbar.bounds], offer other motors or belts, or raise the generations",
+            format!(
+                "no design met every constraint (the least violating one breaks: {}); offer other motors or belt ratios ([pareto] motors, belt_ratios), lower [demand] body_mass, widen [fourbar.bounds], or raise the generations",
+                if violated.is_empty() { "its drive cannot follow the gait".to_string() } else { violated.join("; ") }
+            ),
         )
         .into());
     }
