@@ -5,7 +5,7 @@
 //!
 //! The studies build a [`ParetoStudyOutcome`] from their NSGA-II run
 //! ([`ParetoStudyOutcome::from_run`]) and hand it to [`outputs`]. The hypervolume
-//! (`limbkit.nsga2.hypervolume`) of a study's front is measured in normalised objectives:
+//! (`limbkit.nsga2.hypervolume`, normalised: `limbkit.pareto.normalised`) of a study's front is measured in normalised objectives:
 //! f'_j = (f_j − z*_j)/(z^nad_j − z*_j), with the ideal z* and the nadir z^nad of the final
 //! front (a span of 0 is taken as max(|z*_j|, 1) so a single point still normalises), against
 //! the reference point 1.1 in every objective (the ZDT convention). The same normalisation is
