@@ -195,6 +195,36 @@ pub struct SynthesisProblem {
     map: [Result<usize, f64>; N_VARIABLES],
 }
 
+/// For each of the six design variables: `Ok(index of its free variable)` or `Err(its fixed
+/// value)`.
+pub type VariableMap = [Result<usize, f64>; N_VARIABLES];
+
+/// The free variables of `bounds` (r1, r2, r3, rb, θ0, φ0; m, rad; lo = hi is fixed) as
+/// continuous design variables, and for each of the six `Ok(index of its free variable)` or
+/// `Err(its fixed value)`.
+///
+/// # Errors
+/// [`Error::Invalid`] naming `bounds.<variable>` for a range the optimizer refuses.
+pub fn free_variables(
+    bounds: &[(f64, f64); N_VARIABLES],
+) -> Result<(Vec<Variable>, VariableMap), Error> {
+    let mut vars = Vec::new();
+    let mut map = [Err(0.0); N_VARIABLES];
+    for (k, &(lo, hi)) in bounds.iter().enumerate() {
+        if lo == hi {
+            map[k] = Err(lo);
+        } else {
+            map[k] = Ok(vars.len());
+            vars.push(
+                Variable::continuous(VARIABLE_NAMES[k], lo, hi).map_err(|e| {
+                    InvalidInput::new(format!("bounds.{}", VARIABLE_NAMES[k]), "", e.to_string())
+                })?,
+            );
+        }
+    }
+    Ok((vars, map))
+}
+
 impl SynthesisProblem {
     /// The problem for `setup`.
     ///
@@ -209,20 +239,7 @@ impl SynthesisProblem {
                 "the energy objective needs its drive objective, and only it takes one".into(),
             ));
         }
-        let mut vars = Vec::new();
-        let mut map = [Err(0.0); N_VARIABLES];
-        for (k, &(lo, hi)) in setup.bounds.iter().enumerate() {
-            if lo == hi {
-                map[k] = Err(lo);
-            } else {
-                map[k] = Ok(vars.len());
-                vars.push(
-                    Variable::continuous(VARIABLE_NAMES[k], lo, hi).map_err(|e| {
-                        InvalidInput::new("bounds", VARIABLE_NAMES[k], e.to_string())
-                    })?,
-                );
-            }
-        }
+        let (vars, map) = free_variables(&setup.bounds)?;
         if vars.is_empty() {
             return Err(InvalidInput::new(
                 "bounds",

@@ -43,6 +43,7 @@ use crate::optimize::{MultiProblem, Nsga2, Status};
 use crate::progress::Progress;
 use crate::report::html::fmt_num;
 use crate::study::error::Error;
+use crate::study::fourbar::synthesize::free_variables;
 use crate::study::pareto::front::{
     DesignValue, FrontMeta, FrontPoint, ObjectiveInfo, ParetoStudyOutcome,
 };
@@ -311,25 +312,13 @@ fn problem(
             motors: &motors,
         },
     )?;
-    let bounds = study.fourbar.bounds.si();
-    let mut vars = Vec::new();
-    let mut map = [Err(0.0); N_VARIABLES];
-    for (k, &(lo, hi)) in bounds.iter().enumerate() {
-        if lo == hi {
-            map[k] = Err(lo);
-        } else {
-            map[k] = Ok(vars.len());
-            vars.push(
-                Variable::continuous(VARIABLE_NAMES[k], lo, hi).map_err(|e| {
-                    InvalidInput::new(
-                        format!("fourbar.bounds.{}", VARIABLE_NAMES[k]),
-                        "",
-                        e.to_string(),
-                    )
-                })?,
-            );
+    let (mut vars, map) = free_variables(&study.fourbar.bounds.si()).map_err(|e| match e {
+        Error::Invalid(mut i) => {
+            i.field = format!("fourbar.{}", i.field);
+            Error::Invalid(i)
         }
-    }
+        e => e,
+    })?;
     let continuous = vars.len();
     let level = |name: &str,
                  labels: Vec<String>,
