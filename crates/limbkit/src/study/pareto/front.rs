@@ -558,8 +558,8 @@ fn report(
         ),
     )
     .section(s)
-    .section(f)
-    .section(p);
+    .section(p)
+    .section(f);
     for e in extra {
         r = r.section(e);
     }
