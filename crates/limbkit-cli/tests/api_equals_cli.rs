@@ -54,13 +54,14 @@ fn untimed(mut v: Value) -> Value {
 
 #[test]
 fn every_default_study_gives_the_cli_document() {
-    let cases: [(Command, &[&str]); 6] = [
+    let cases: [(Command, &[&str]); 7] = [
         (Command::Battery, &["battery"]),
         (Command::CycloidDesign, &["cycloid", "design"]),
         (Command::FourbarAnalyze, &["fourbar", "analyze"]),
         (Command::LegSimulate, &["leg", "simulate"]),
         (Command::LegOptimize, &["leg", "optimize"]),
         (Command::KneeStudy, &["knee", "study"]),
+        (Command::KneePareto, &["knee", "pareto"]),
     ];
     for (cmd, args) in cases {
         let a = untimed(api(cmd, json!({})));

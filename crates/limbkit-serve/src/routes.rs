@@ -34,6 +34,7 @@ pub fn api_path(cmd: Command) -> Option<&'static str> {
         Command::FourbarAnalyze => "/api/v1/fourbar/analyze",
         Command::CycloidDesign => "/api/v1/cycloid/design",
         Command::KneeStudy => "/api/v1/knee/study",
+        Command::KneePareto => "/api/v1/knee/pareto",
         Command::LegSimulate => "/api/v1/leg/simulate",
         Command::LegOptimize => "/api/v1/leg/optimize",
         Command::Battery => "/api/v1/battery",
@@ -45,7 +46,7 @@ pub fn api_path(cmd: Command) -> Option<&'static str> {
 pub fn is_heavy(cmd: Command) -> bool {
     matches!(
         cmd,
-        Command::KneeStudy | Command::LegSimulate | Command::LegOptimize
+        Command::KneeStudy | Command::KneePareto | Command::LegSimulate | Command::LegOptimize
     )
 }
 
@@ -63,7 +64,7 @@ pub fn router(state: Arc<State>) -> Router {
         .route("/api/v1/runs/{id}/files/{*name}", get(run_file));
     for cmd in Command::ALL {
         let Some(path) = api_path(cmd) else { continue };
-        let cap = if cmd == Command::KneeStudy {
+        let cap = if matches!(cmd, Command::KneeStudy | Command::KneePareto) {
             state.limits.upload_body_bytes
         } else {
             state.limits.small_body_bytes

@@ -15,6 +15,7 @@ __all__ = ["run", "NAMES", "default_study"]
 #: Study names :func:`run` accepts ("cycloid" is an alias of "cycloid_design").
 NAMES = (
     "knee",
+    "knee_pareto",
     "leg_simulate",
     "leg_optimize",
     "battery",
@@ -44,7 +45,7 @@ def _files(files: Files) -> Dict[str, bytes]:
 
 
 def run(name: str, study: Study = None, files: Files = None) -> Dict[str, Any]:
-    """Run study ``name`` ("knee", "leg_simulate", "leg_optimize", "battery", "cycloid",
+    """Run study ``name`` ("knee", "knee_pareto", "leg_simulate", "leg_optimize", "battery", "cycloid",
     "fourbar_synthesize"; also "fourbar_analyze") on ``study`` and return the document of
     ``limbkit <command> --format json`` for the same input (a dict; numbers carry their unit
     in their key: ``torque_nm``, ``angle_deg``).

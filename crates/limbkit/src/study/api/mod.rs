@@ -50,6 +50,8 @@ pub enum Command {
     CycloidDesign,
     /// `limbkit knee study` (study file).
     KneeStudy,
+    /// `limbkit knee pareto` (study file with its `[pareto]`).
+    KneePareto,
     /// `limbkit leg simulate` (study file; the study's design and mode).
     LegSimulate,
     /// `limbkit leg optimize` (study file; the study's `[optimize] space`).
@@ -60,24 +62,26 @@ pub enum Command {
 
 impl Command {
     /// Every command.
-    pub const ALL: [Command; 7] = [
+    pub const ALL: [Command; 8] = [
         Command::FourbarAnalyze,
         Command::FourbarSynthesize,
         Command::CycloidDesign,
         Command::KneeStudy,
+        Command::KneePareto,
         Command::LegSimulate,
         Command::LegOptimize,
         Command::Battery,
     ];
 
     /// The command's name: `fourbar_analyze`, `fourbar_synthesize`, `cycloid_design`, `knee`,
-    /// `leg_simulate`, `leg_optimize`, `battery`.
+    /// `knee_pareto`, `leg_simulate`, `leg_optimize`, `battery`.
     pub fn name(self) -> &'static str {
         match self {
             Command::FourbarAnalyze => "fourbar_analyze",
             Command::FourbarSynthesize => "fourbar_synthesize",
             Command::CycloidDesign => "cycloid_design",
             Command::KneeStudy => "knee",
+            Command::KneePareto => "knee_pareto",
             Command::LegSimulate => "leg_simulate",
             Command::LegOptimize => "leg_optimize",
             Command::Battery => "battery",
@@ -92,7 +96,7 @@ impl Command {
             Command::FourbarAnalyze => None,
             Command::FourbarSynthesize => Some(fourbar::DEFAULT_STUDY),
             Command::CycloidDesign => Some(cycloid::DEFAULT_STUDY),
-            Command::KneeStudy => Some(knee::DEFAULT_STUDY),
+            Command::KneeStudy | Command::KneePareto => Some(knee::DEFAULT_STUDY),
             Command::LegSimulate | Command::LegOptimize => Some(leg::DEFAULT_STUDY),
             Command::Battery => Some(battery::DEFAULT_STUDY),
         }
@@ -103,7 +107,7 @@ impl Command {
         match self {
             Command::FourbarAnalyze | Command::FourbarSynthesize => "fourbar",
             Command::CycloidDesign => "cycloid",
-            Command::KneeStudy => "knee",
+            Command::KneeStudy | Command::KneePareto => "knee",
             Command::LegSimulate | Command::LegOptimize => "leg",
             Command::Battery => "battery",
         }
@@ -370,7 +374,9 @@ fn run_study(
             let out = fourbar::run(&setup, control.progress)?;
             finish(&out, want_files, || out.outputs(src))
         }
-        Command::KneeStudy => knee_study(src, files, control, want_files),
+        Command::KneeStudy | Command::KneePareto => {
+            knee_study(cmd, src, files, control, want_files)
+        }
         Command::LegSimulate | Command::LegOptimize => {
             leg_study(cmd, src, files, control, want_files)
         }
@@ -391,8 +397,9 @@ fn finish<T: Serialize>(
     Ok(Run { json, files })
 }
 
-/// `limbkit knee study` with its gait and motor files from `files`.
+/// `limbkit knee study|pareto` with its gait and motor files from `files`.
 fn knee_study(
+    cmd: Command,
     src: &StudySource,
     files: &Files,
     control: Control<'_>,
@@ -416,6 +423,19 @@ fn knee_study(
         moment_file: get("moment_file", &g.moment_file)?,
         force_file: get("force_file", &g.force_file)?,
     };
+    if cmd == Command::KneePareto {
+        let out = knee::run_pareto(
+            &study,
+            &src.text,
+            &src.name,
+            bytes,
+            control.progress,
+            control.cancel,
+        )?;
+        return finish(&out, want_files, || {
+            crate::study::pareto::front::outputs(&out, Vec::new(), &src.name, &src.text)
+        });
+    }
     let out = knee::run(&study, bytes, control.progress)?;
     finish(&out, want_files, || out.outputs(src, false))
 }
