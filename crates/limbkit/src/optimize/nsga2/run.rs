@@ -449,6 +449,9 @@ impl<'p, P: MultiProblem + ?Sized> Run<'p, P> {
 
     fn execute(mut self, control: Control<'_>) -> Nsga2Outcome {
         let t0 = Instant::now();
+        control
+            .progress
+            .start("NSGA-II generations", self.s.generations as u64);
         self.initialise();
         self.record(0);
         let mut status = Status::MaxGenerations;
@@ -464,7 +467,9 @@ impl<'p, P: MultiProblem + ?Sized> Run<'p, P> {
             self.evaluate(self.n);
             self.survive();
             self.record(generation);
+            control.progress.inc(1);
         }
+        control.progress.finish();
         let mut front: Vec<Individual> = self
             .front_rows()
             .into_iter()

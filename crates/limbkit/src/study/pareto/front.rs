@@ -174,11 +174,7 @@ fn normalisation(points: &[Vec<f64>], m: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>
 ///
 /// # Errors
 /// [`Error::Optimize`] for a non-finite point or more than 3 objectives.
-pub fn normalised_hypervolume(
-    points: &[Vec<f64>],
-    lo: &[f64],
-    span: &[f64],
-) -> Result<f64, Error> {
+pub fn normalised_hypervolume(points: &[Vec<f64>], lo: &[f64], span: &[f64]) -> Result<f64, Error> {
     let norm: Vec<Vec<f64>> = points
         .iter()
         .map(|p| {
@@ -248,8 +244,71 @@ impl ParetoStudyOutcome {
         })
     }
 
-    /// The front as a table: id, design values, objective values, study file.
-    pub fn front_table(&self) -> Table {
+    /// The outcome of a study whose every design variable is pinned: the one design `point`,
+    /// evaluated without a search, and the constraints it violates (`violated`, by name; the
+    /// point is then reported with a note, not hidden).
+    ///
+    /// # Errors
+    /// [`Error::Optimize`] for more than 3 objectives.
+    pub fn single(meta: FrontMeta, point: FrontPoint, violated: &[String]) -> Result<Self, Error> {
+        let m = meta.objectives.len();
+        let finite = point.objectives.iter().all(|v| v.is_finite());
+        let feasible = finite && violated.is_empty();
+        let pts = vec![point.objectives.clone()];
+        let (ideal, nadir, span) = normalisation(&pts, m);
+        let mut notes = meta.notes;
+        notes.insert(
+            0,
+            "The study pins every design variable: its one design was evaluated, with no search."
+                .into(),
+        );
+        if !feasible {
+            notes.insert(
+                1,
+                format!(
+                    "This design is not feasible: {}.",
+                    if finite {
+                        format!("it violates {}", violated.join(", "))
+                    } else {
+                        "the drive cannot follow the gait with it".into()
+                    }
+                ),
+            );
+        }
+        Ok(Self {
+            study: meta.study,
+            objectives: meta.objectives,
+            variables: meta.variables,
+            population: 1,
+            generations: 0,
+            seed: 0,
+            evaluations: 1,
+            status: Status::MaxGenerations,
+            evaluated: 1,
+            feasible: usize::from(feasible),
+            hypervolume: if finite {
+                normalised_hypervolume(&pts, &ideal, &span)?
+            } else {
+                0.0
+            },
+            archive: vec![Archived {
+                generation: 0,
+                f: point.objectives.clone(),
+                feasible,
+            }],
+            front: vec![point],
+            ideal,
+            nadir,
+            reference_point: vec![REFERENCE; m],
+            hypervolume_history: Vec::new(),
+            notes,
+            elapsed_ms: 0.0,
+        })
+    }
+
+    /// The front as a table: id, design values, objective values (to `sig` significant
+    /// digits, all of them with `None`), study file.
+    pub fn front_table(&self, sig: Option<usize>) -> Table {
         let mut header = vec!["point".to_string()];
         if let Some(p) = self.front.first() {
             header.extend(p.design.iter().map(|d| d.name.clone()));
@@ -260,7 +319,10 @@ impl ParetoStudyOutcome {
         for p in &self.front {
             let mut row = vec![p.id.clone()];
             row.extend(p.design.iter().map(|d| d.value.clone()));
-            row.extend(p.objectives.iter().map(|v| format!("{v}")));
+            row.extend(p.objectives.iter().map(|&v| match sig {
+                Some(n) => fmt_num(v, n),
+                None => format!("{v}"),
+            }));
             row.push(p.study_file.clone());
             t.push(row);
         }
@@ -268,13 +330,35 @@ impl ParetoStudyOutcome {
     }
 
     /// The scatter plot of objectives `a` and `b`: every evaluated feasible design, the
-    /// infeasible ones, and the front highlighted.
+    /// infeasible ones near them (within half the feasible designs' span around them, so a few
+    /// far-off failures do not squeeze the front into a corner), and the front highlighted.
     pub fn scatter(&self, a: usize, b: usize) -> Figure {
         let (oa, ob) = (&self.objectives[a], &self.objectives[b]);
+        let finite = |r: &&Archived| r.f[a].is_finite() && r.f[b].is_finite();
+        let window = |k: usize| {
+            let (lo, hi) = self
+                .archive
+                .iter()
+                .filter(finite)
+                .filter(|r| r.feasible)
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), r| {
+                    (l.min(r.f[k]), h.max(r.f[k]))
+                });
+            if lo > hi {
+                return (f64::NEG_INFINITY, f64::INFINITY);
+            }
+            let span = (hi - lo).max(1e-9 * hi.abs().max(1e-300));
+            (lo - 0.5 * span, hi + 0.5 * span)
+        };
+        let (wa, wb) = (window(a), window(b));
+        let inside =
+            |r: &&Archived| (wa.0..=wa.1).contains(&r.f[a]) && (wb.0..=wb.1).contains(&r.f[b]);
         let pick = |feasible: bool| -> (Vec<f64>, Vec<f64>) {
             self.archive
                 .iter()
-                .filter(|r| r.feasible == feasible && r.f[a].is_finite() && r.f[b].is_finite())
+                .filter(finite)
+                .filter(|r| r.feasible == feasible)
+                .filter(inside)
                 .map(|r| (r.f[a], r.f[b]))
                 .unzip()
         };
@@ -295,7 +379,8 @@ impl ParetoStudyOutcome {
         );
         if !ix.is_empty() {
             fig = fig.with_series_in(
-                Series::line("evaluated, infeasible", ix, iy).with_style(Style::Points),
+                Series::line("evaluated, infeasible (near the feasible)", ix, iy)
+                    .with_style(Style::Points),
                 (230, 159, 0),
             );
         }
@@ -387,8 +472,7 @@ pub fn outputs(
     let mut set = OutputSet::new();
     let summary = serde_json::to_string_pretty(o).map_err(|e| Error::Internal(e.to_string()))?;
     set.add("summary.json", summary + "\n")?;
-    let table = o.front_table();
-    set.add("front.csv", table.to_csv())?;
+    set.add("front.csv", o.front_table(None).to_csv())?;
     for p in &o.front {
         set.add(&p.study_file, p.study_text.clone())?;
     }
@@ -413,10 +497,13 @@ pub fn outputs(
         figures.push(o.hypervolume_figure());
     }
     for f in &figures {
-        set.add(&format!("{}.svg", f.id), f.svg().map_err(plot)?)?;
-        set.add(&format!("{}.png", f.id), f.png().map_err(plot)?)?;
+        set.add(format!("{}.svg", f.id), f.svg().map_err(plot)?)?;
+        set.add(format!("{}.png", f.id), f.png().map_err(plot)?)?;
     }
-    set.add("report.html", report(o, &figures, extra, study_name, study_text)?)?;
+    set.add(
+        "report.html",
+        report(o, &figures, extra, study_name, study_text)?,
+    )?;
     Ok(set)
 }
 
@@ -457,7 +544,7 @@ fn report(
             "Each design of the front; studies/<point>.toml re-runs it (`limbkit {} pareto studies/<point>.toml` gives the same objectives)",
             escape(&o.study)
         ),
-        o.front_table(),
+        o.front_table(Some(5)),
     );
     let mut p = Section::new("Plots");
     for fig in figures {
@@ -465,7 +552,10 @@ fn report(
     }
     let mut r = Report::new(
         format!("limbkit {} pareto", o.study),
-        format!("limbkit {}: Pareto front by NSGA-II", env!("CARGO_PKG_VERSION")),
+        format!(
+            "limbkit {}: Pareto front by NSGA-II",
+            env!("CARGO_PKG_VERSION")
+        ),
     )
     .section(s)
     .section(f)
