@@ -6,7 +6,7 @@
 use serde::Serialize;
 
 use super::simulation::{ActuatorOut, BatteryDesign, BatteryOut, DesignOut, LegSimulation};
-use super::spec::OptimizeSpec;
+use super::spec::{OptimizeSpec, ParetoSpec};
 use crate::actuator::{
     Battery, DcMotor, DriveSpec, LoadDisturbanceModel, Mode, PidGains, SimOutcome, SimSettings,
     simulate_coupled,
@@ -108,6 +108,8 @@ pub struct LegCase {
     pub design: Design,
     /// The optimisation settings.
     pub optimize: OptimizeSpec,
+    /// `leg pareto`'s settings (`[pareto]`, as written; checked when the front is searched).
+    pub pareto: ParetoSpec,
     /// The battery.
     pub battery: Battery,
     /// The battery's one-way efficiency (1).

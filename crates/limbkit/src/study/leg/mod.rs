@@ -6,7 +6,9 @@
 //! Data flow: study file → [`load`] (units to SI, unknown keys rejected) → [`LegStudy::prepare`]
 //! (chain model, trajectory, drives, infill tables; files the study names are passed in as text)
 //! → [`LegCase`] → [`LegCase::simulate`] (one design, either mode, [`LegSimulation`]) or
-//! [`LegCase::optimize`] (exhaustive oracle, PSO repeats, Tables 6–7, [`LegOptimization`]) →
+//! [`LegCase::optimize`] (exhaustive oracle, PSO repeats, Tables 6–7, [`LegOptimization`]) or
+//! [`LegCase::pareto`] (NSGA-II front of energy, deflection, mass;
+//! [`crate::study::pareto::front::ParetoStudyOutcome`]) →
 //! tables, JSON, and an [`crate::report::OutputSet`] with plots and `report.html`.
 //!
 //! ## How a design becomes a model
@@ -46,6 +48,8 @@
 //!   joint), its constraints, and the exact per-joint oracle [`DriveProblem::oracle`];
 //! * `drive_optimization.rs`: [`LegCase::optimize_drive`] and [`DriveOptimization`];
 //! * `optimization.rs`: [`LegCase::optimize`] and [`LegOptimization`];
+//! * `pareto.rs`: [`LegCase::pareto`], the front of energy, deflection and mass over the paper
+//!   space by NSGA-II ([`LegParetoProblem`], `[pareto]` checked by [`ParetoSpec::check`]);
 //! * `report.rs`: tables, figures, `report.html`;
 //! * `sto.rs`: [`LegSimulation::add_sto`], the trace as OpenSim storage files;
 //! * `tune.rs`: [`LegCase::tune`], PID gains for the simulated plant ([`TuneSpec`],
@@ -56,6 +60,7 @@ mod case;
 mod drive;
 mod drive_optimization;
 mod optimization;
+mod pareto;
 mod prepare;
 mod problem;
 mod report;
@@ -75,14 +80,15 @@ pub use optimization::{
     DesignPoint, ExhaustiveSummary, LegOptimization, OptimizationDetails, PsoRun, PsoSummary,
     Table6Row, Table7Row,
 };
-pub use problem::{CONSTRAINTS, DesignValues, LegProblem};
+pub use pareto::{CheckedPareto, LegObjective, LegParetoProblem, pareto_outputs};
+pub use problem::{CONSTRAINTS, DesignValues, Figures, LegProblem};
 pub use rows::rows;
 pub use simulation::{ActuatorOut, BatteryOut, DesignOut, LegSimulation};
 pub use simulation::{BALANCE_TOLERANCE, BatteryDesign};
 pub use spec::{
     ControllerSpec, DEFAULT_MOTORS, DEFAULT_RATIOS, DEFAULT_STUDY, DesignSpace, DesignSpec,
     Evaluation, GainSpec, GearboxSpec, LegBatterySpec, LegStudy, MaterialsSpec, MotorSpec,
-    OptimizeSpec, SimulationSpec, TrajectorySpec, load,
+    OptimizeSpec, ParetoSpec, SimulationSpec, TrajectorySpec, load,
 };
 pub use tune::{
     GainFigures, RADIUS_LIMIT, SATURATION_LIMIT, SEARCH_DECADES, TUNE_CONSTRAINTS, TuneOutcome,

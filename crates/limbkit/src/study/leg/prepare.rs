@@ -70,6 +70,7 @@ impl LegStudy {
             stiffness,
             design,
             optimize: self.optimize.clone(),
+            pareto: self.pareto.clone(),
             battery,
             battery_efficiency: self.battery.efficiency.si(),
             steps_per_cycle: self.battery.steps_per_cycle,

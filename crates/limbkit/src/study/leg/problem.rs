@@ -267,6 +267,24 @@ impl<'a> LegProblem<'a> {
     /// # Errors
     /// [`Error::Actuator`] only for an internal mismatch (tested not to happen).
     pub fn values(&self, x: &[f64]) -> Result<DesignValues, Error> {
+        let f = self.figures(x)?;
+        Ok(DesignValues {
+            design: self.design_at(x),
+            masses_kg: f.masses_kg,
+            energy_j: f.energy_j,
+            g: f.g,
+            max_torque_nm: f.max_torque_nm,
+            max_deflection_m: f.max_deflection_m,
+            stepped: f.stepped,
+        })
+    }
+
+    /// The figures of the design at decoded point `x` (as [`LegProblem::values`], without the
+    /// design's name; one energy evaluation, nothing else simulated).
+    ///
+    /// # Errors
+    /// As [`LegProblem::values`]; [`Error::Internal`] for a point outside the space.
+    pub fn figures(&self, x: &[f64]) -> Result<Figures, Error> {
         let (la, lb, p) = self.point_levels(x);
         let masses = self.masses(la, lb, p);
         let scale = self.case.scale_of(&masses);
@@ -291,8 +309,7 @@ impl<'a> LegProblem<'a> {
             defl / self.deflection_limit - 1.0,
             if energy.is_some() { 0.0 } else { 1.0 },
         ];
-        Ok(DesignValues {
-            design: self.design_at(x),
+        Ok(Figures {
             masses_kg: masses,
             energy_j: energy,
             g,
@@ -301,6 +318,35 @@ impl<'a> LegProblem<'a> {
             stepped,
         })
     }
+
+    /// The infill levels (%) both infill variables choose from, in level order.
+    pub fn infill_levels(&self) -> &[f64] {
+        &self.infills
+    }
+
+    /// The pattern names of the pattern variable's levels (one name: the pattern is fixed and
+    /// not a variable of the space).
+    pub fn pattern_names(&self) -> Vec<&str> {
+        let names = self.case.masses.patterns();
+        self.patterns.iter().map(|&p| names[p].as_str()).collect()
+    }
+}
+
+/// A design's figures without its name ([`LegProblem::figures`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Figures {
+    /// Link masses m1, m2, m3 (kg; m2 = m3, seed001.table3).
+    pub masses_kg: [f64; 3],
+    /// Energy per cycle (J, seed001.eq27), `None` if the simulation diverged.
+    pub energy_j: Option<f64>,
+    /// Constraint values `g_k` of [`CONSTRAINTS`] (≤ 0 satisfied).
+    pub g: [f64; 6],
+    /// Largest rigid-body torque per joint (N·m).
+    pub max_torque_nm: [f64; 3],
+    /// Largest end-point deflection along any base axis over the cycle (m, seed001.eq21).
+    pub max_deflection_m: f64,
+    /// Some joint was evaluated by the stepped engine.
+    pub stepped: bool,
 }
 
 impl Problem for LegProblem<'_> {

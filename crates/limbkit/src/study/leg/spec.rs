@@ -394,6 +394,65 @@ pub struct LegStudy {
     pub optimize: OptimizeSpec,
     /// The battery.
     pub battery: LegBatterySpec,
+    /// `leg pareto`: objectives, NSGA-II settings, the infill levels searched.
+    #[serde(default)]
+    pub pareto: ParetoSpec,
+}
+
+/// `[pareto]`: what `limbkit leg pareto` searches and minimises (checked by
+/// [`ParetoSpec::check`]).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParetoSpec {
+    /// 2 or 3 of `"energy"`, `"deflection"`, `"mass"` (default all three).
+    #[serde(default = "default_pareto_objectives")]
+    pub objectives: Vec<String>,
+    /// NSGA-II population (even, 4 or more; default 100). The front holds at most this many
+    /// designs.
+    #[serde(default = "default_pareto_population")]
+    pub population: usize,
+    /// Generations after the initial population (default 60).
+    #[serde(default = "default_pareto_generations")]
+    pub generations: usize,
+    /// The run's seed (default 1).
+    #[serde(default = "default_pareto_seed")]
+    pub seed: u64,
+    /// The link-1 infill levels searched (%), each in both infill tables (default: every
+    /// level of both tables).
+    #[serde(default)]
+    pub link1_infill: Option<Vec<f64>>,
+    /// The links-2-3 infill levels searched (%), as `link1_infill`.
+    #[serde(default)]
+    pub links23_infill: Option<Vec<f64>>,
+}
+
+fn default_pareto_objectives() -> Vec<String> {
+    ["energy", "deflection", "mass"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+}
+fn default_pareto_population() -> usize {
+    100
+}
+fn default_pareto_generations() -> usize {
+    60
+}
+fn default_pareto_seed() -> u64 {
+    1
+}
+
+impl Default for ParetoSpec {
+    fn default() -> Self {
+        Self {
+            objectives: default_pareto_objectives(),
+            population: default_pareto_population(),
+            generations: default_pareto_generations(),
+            seed: default_pareto_seed(),
+            link1_infill: None,
+            links23_infill: None,
+        }
+    }
 }
 
 /// Parses a leg study file (no file access; see [`LegStudy::files`]).
