@@ -418,3 +418,73 @@ fn study_with_relative_table_files() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn pareto_writes_the_front_and_its_study_files_rerun() {
+    // Relaxed torque limits (the default's leave one feasible design), energy and deflection.
+    let study = study_file(
+        "pareto-study",
+        r#"torque_limit = ["7.5 N m", "7.5 N m", "5.4 N m"]"#,
+        r#"torque_limit = ["20 N m", "20 N m", "20 N m"]"#,
+    );
+    let dir = tmp("pareto-out");
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = limbkit(&[
+        "leg",
+        "pareto",
+        study.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = stdout(&o);
+    assert!(
+        table.contains("energy_j") && table.contains("deflection_mm"),
+        "{table}"
+    );
+    assert!(table.contains("hypervolume"), "{table}");
+    for f in [
+        "summary.json",
+        "front.csv",
+        "report.html",
+        "evaluated.csv",
+        "hypervolume.png",
+        "hypervolume.svg",
+        "scatter_energy_deflection.png",
+        "scatter_energy_mass.png",
+        "scatter_deflection_mass.svg",
+        "studies/p01.toml",
+    ] {
+        assert!(dir.join(f).is_file(), "{f}");
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["study"], "leg");
+    let p01 = &summary["front"][0];
+    let o = limbkit(&[
+        "leg",
+        "pareto",
+        dir.join("studies/p01.toml").to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let again = parse_json(&o);
+    assert_eq!(again["front"].as_array().unwrap().len(), 1);
+    assert_eq!(again["evaluations"], 1);
+    assert_eq!(again["front"][0]["objectives"], p01["objectives"]);
+    assert_eq!(again["front"][0]["design"], p01["design"]);
+    // Bad [pareto] input: exit 2, the field named.
+    let bad = study_file(
+        "pareto-bad",
+        r#"objectives = ["energy", "deflection", "mass"]"#,
+        r#"objectives = ["energy", "energy"]"#,
+    );
+    let o = limbkit(&["leg", "pareto", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("pareto.objectives[1]"),
+        "{}",
+        stderr(&o)
+    );
+}

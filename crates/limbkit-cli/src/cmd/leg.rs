@@ -1,4 +1,4 @@
-//! `limbkit leg simulate|optimize`: the seed-001 leg energy study.
+//! `limbkit leg simulate|optimize|tune|pareto`: the seed-001 leg energy study.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -36,6 +36,23 @@ pub(crate) enum LegCommand {
     /// sustained saturation and tracking within the tolerance; prints the gains as a
     /// study-file fragment.
     Tune(TuneArgs),
+    /// The Pareto front of 2 or 3 of energy per cycle, end-point deflection and link mass
+    /// (`[pareto]`) over the paper's infill space by NSGA-II, every constraint kept: each
+    /// front point with its design, objectives and a study file that re-runs it; scatter
+    /// plots, the hypervolume over generations, report.html.
+    Pareto(ParetoArgs),
+}
+
+/// Arguments of `limbkit leg pareto`.
+#[derive(Debug, Args)]
+pub(crate) struct ParetoArgs {
+    /// Study file (TOML). Without it, the built-in paper case runs.
+    pub study: Option<PathBuf>,
+    /// Print the built-in study file and exit.
+    #[arg(long)]
+    pub print_default: bool,
+    #[command(flatten)]
+    pub output: OutputArgs,
 }
 
 /// Arguments of `limbkit leg tune`.
@@ -109,6 +126,7 @@ pub(crate) fn run(args: &LegArgs, quiet: bool) -> Result<(), CliError> {
         LegCommand::Simulate(a) => simulate(a),
         LegCommand::Optimize(a) => optimize(a, quiet),
         LegCommand::Tune(a) => tune(a, quiet),
+        LegCommand::Pareto(a) => pareto(a, quiet),
     }
 }
 
@@ -300,6 +318,62 @@ fn tune(a: &TuneArgs, quiet: bool) -> Result<(), CliError> {
             print_table(&out.table());
             out!("{}", out.fragment);
         }
+    }
+    Ok(())
+}
+
+fn pareto(a: &ParetoArgs, quiet: bool) -> Result<(), CliError> {
+    if a.print_default {
+        out!("{}", leg::DEFAULT_STUDY);
+        return Ok(());
+    }
+    let (src, _study, case) = prepare(a.study.as_deref(), None)?;
+    a.output.precheck()?;
+    let cancel = cancel_flag(quiet);
+    let bar = Bar::new(quiet);
+    let out = case.pareto(
+        &src,
+        Control {
+            cancel: Some(cancel),
+            progress: &bar,
+        },
+    )?;
+    if a.output.out.is_some() {
+        a.output.write(&leg::pareto_outputs(&out, &src)?)?;
+    }
+    if cancel.load(Ordering::Relaxed) {
+        eprintln!("cancelled: reporting the front of the generations run");
+    }
+    match a.output.format {
+        Format::Json => a.output.print_json(&out)?,
+        Format::Table => {
+            let objectives: Vec<String> = out
+                .objectives
+                .iter()
+                .map(|o| format!("{} ({})", o.label, o.unit))
+                .collect();
+            outln!(
+                "leg pareto: {} designs on the front of {}; {} evaluations ({} designs, {} feasible), status {}",
+                out.front.len(),
+                objectives.join(", "),
+                out.evaluations,
+                out.evaluated,
+                out.feasible,
+                out.status.as_str()
+            );
+            print_table(&out.front_table(Some(5)));
+            outln!(
+                "hypervolume {} (normalised to the front's ideal and nadir, reference {})",
+                limbkit::report::fmt_num(out.hypervolume, 4),
+                limbkit::study::pareto::front::REFERENCE
+            );
+            for n in &out.notes {
+                outln!("- {n}");
+            }
+        }
+    }
+    if !quiet && a.output.format == Format::Table {
+        eprintln!("leg pareto: {:.3} s for the search", out.elapsed_ms / 1e3);
     }
     Ok(())
 }
