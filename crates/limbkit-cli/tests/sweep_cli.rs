@@ -297,3 +297,30 @@ metrics = ["drive.energy.battery_with_regen_j", "synthesis.best_objective"]
     let energy = v["drive"]["energy"]["battery_with_regen_j"].as_f64();
     assert_eq!(energy.map(|e| format!("{e}")), Some(row[5].to_string()));
 }
+
+#[test]
+fn a_diverged_leg_case_is_failed_with_the_reason() {
+    // kp = 1e7 V/rad makes the discrete loop unstable: the simulation stops (energy null).
+    let sweep = LEG_SWEEP
+        .replace(
+            "[[50, 50], [70, 70], [90, 90]]",
+            "[[60, 60]]\n[[axis]]\nfield = \"controller.kp\"\nvalues = [400, 1e7]",
+        )
+        .replace(
+            "values = [\"ege_kucuk_2023\", \"maxon_ec45flat_70w_24v\"]",
+            "values = [\"ege_kucuk_2023\"]",
+        );
+    let dir = plan("sweep", "diverged", &sweep);
+    let r = run(&dir, None, &[]);
+    assert_eq!(r["ok"], 1, "{r}");
+    assert_eq!(r["failed"], 1, "{r}");
+    let m = merge(&dir);
+    let failed = m["failed"].as_array().unwrap();
+    assert_eq!(failed.len(), 1, "{m}");
+    assert_eq!(failed[0]["id"], "c000001");
+    let why = failed[0]["error"].as_str().unwrap();
+    assert!(
+        why.contains("the simulation diverged at t = ") && why.contains("on joint"),
+        "{why}"
+    );
+}

@@ -43,11 +43,21 @@ pub fn check(study: SweepStudy, src: &StudySource) -> Result<(), Error> {
     }
 }
 
-/// Runs a case study and returns its outcome as JSON (what `--format json` prints).
+/// A case that ran: its outcome as JSON (what `--format json` prints) and, when the study ran
+/// but its result is not usable (a leg simulation that diverged), why the case failed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseRun {
+    /// The outcome's JSON.
+    pub json: Value,
+    /// Why the case failed although the study returned (`None`: the case is `ok`).
+    pub failure: Option<String>,
+}
+
+/// Runs a case study and returns its outcome ([`CaseRun`]).
 ///
 /// # Errors
 /// Whatever the study returns (bad values, a design that cannot be built).
-pub fn run(study: SweepStudy, src: &StudySource, base: &Path) -> Result<Value, Error> {
+pub fn run(study: SweepStudy, src: &StudySource, base: &Path) -> Result<CaseRun, Error> {
     let json = |v: Result<Value, serde_json::Error>| {
         v.map_err(|e| Error::Internal(format!("serialising the outcome: {e}")))
     };
@@ -76,7 +86,10 @@ pub fn run(study: SweepStudy, src: &StudySource, base: &Path) -> Result<Value, E
                 force_file: force.as_deref(),
             };
             let out = knee::run(&s, bytes, &NoProgress)?;
-            json(serde_json::to_value(&out))
+            Ok(CaseRun {
+                json: json(serde_json::to_value(&out))?,
+                failure: None,
+            })
         }
         SweepStudy::Leg => {
             let s = leg::load(src)?;
@@ -90,7 +103,19 @@ pub fn run(study: SweepStudy, src: &StudySource, base: &Path) -> Result<Value, E
             let case = s.prepare(&files)?;
             let design = case.design_with(None)?;
             let sim = case.simulate(&design, case.mode, false)?;
-            json(serde_json::to_value(&sim))
+            // A diverged simulation has no energy: the case failed, with the study's reason.
+            let failure = sim.outcome.divergence.as_ref().map(|d| {
+                format!(
+                    "the simulation diverged at t = {:.4} s on joint {}: {}",
+                    d.t_s,
+                    d.joint + 1,
+                    d.reason
+                )
+            });
+            Ok(CaseRun {
+                json: json(serde_json::to_value(&sim))?,
+                failure,
+            })
         }
     }
 }

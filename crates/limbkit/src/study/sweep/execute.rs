@@ -167,7 +167,10 @@ pub fn run_case(m: &Manifest, study_text: &str, c: &CaseEntry) -> CaseResult {
     let t0 = Instant::now();
     let src = StudySource::new(format!("case {}", c.id), study_text);
     let (status, error, metrics) = match case::run(m.study, &src, &m.base_dir) {
-        Ok(v) => (
+        Ok(case::CaseRun {
+            failure: Some(why), ..
+        }) => ("failed", Some(why), vec![None; m.metrics.len()]),
+        Ok(case::CaseRun { json: v, .. }) => (
             "ok",
             None,
             m.metrics.iter().map(|p| case::metric(&v, p)).collect(),
