@@ -132,6 +132,9 @@ pub struct Figure {
     pub hlines: Vec<HLine>,
     /// Colours chosen for particular series and bands (default: the palette in order).
     pub colors: Colors,
+    /// Put the legend in the corner or edge middle that covers the fewest series points
+    /// ([`Figure::with_legend_where_empty`]); default off: upper right.
+    pub legend_where_empty: bool,
 }
 
 /// An RGB colour.
@@ -187,7 +190,69 @@ impl Figure {
             bands: Vec::new(),
             hlines: Vec::new(),
             colors: Colors::default(),
+            legend_where_empty: false,
         }
+    }
+
+    /// The legend placed where it covers the fewest series points (a corner if one is as empty
+    /// as anywhere), for scatter plots whose points can fill any corner.
+    pub fn with_legend_where_empty(mut self) -> Self {
+        self.legend_where_empty = true;
+        self
+    }
+
+    /// The legend position: upper right, or with [`Figure::with_legend_where_empty`] the box
+    /// (the legend's estimated size in pixels, 6 px of clearance) over the `plot` area (pixels)
+    /// that holds the fewest series points within `ranges`: the four corners first, then a
+    /// 24 × 16 grid of positions, the first of the fewest winning.
+    fn legend_position(&self, ranges: [(f64, f64); 2], plot: (u32, u32)) -> SeriesLabelPosition {
+        if !self.legend_where_empty {
+            return SeriesLabelPosition::UpperRight;
+        }
+        let names = self.series.iter().map(|s| s.name.chars().count());
+        let names = names
+            .chain(self.bands.iter().map(|b| b.name.chars().count()))
+            .chain(self.hlines.iter().map(|h| h.name.chars().count()));
+        let entries = self.series.len() + self.bands.len() + self.hlines.len();
+        // sans-serif 14 px: ~7.5 px a character; plotters' legend area 30 px, margins 2 × 10.
+        let w = 7.5 * names.max().unwrap_or(0) as f64 + 50.0;
+        let h = 17.0 * entries as f64 + 20.0;
+        let (pw, ph) = (f64::from(plot.0), f64::from(plot.1));
+        let [(x0, x1), (y0, y1)] = ranges;
+        let (sx, sy) = (
+            (x1 - x0).max(f64::MIN_POSITIVE),
+            (y1 - y0).max(f64::MIN_POSITIVE),
+        );
+        let pts: Vec<(f64, f64)> = self
+            .series
+            .iter()
+            .flat_map(|s| s.x.iter().zip(&s.y))
+            .filter(|(x, y)| x.is_finite() && y.is_finite())
+            .map(|(x, y)| ((x - x0) / sx * pw, (1.0 - (y - y0) / sy) * ph))
+            .collect();
+        let (xmax, ymax) = ((pw - w - 5.0).max(5.0), (ph - h - 5.0).max(5.0));
+        let mut places = vec![(xmax, 5.0), (5.0, 5.0), (xmax, ymax), (5.0, ymax)];
+        for i in 0..=24 {
+            for j in 0..=16 {
+                places.push((
+                    5.0 + (xmax - 5.0) * f64::from(i) / 24.0,
+                    5.0 + (ymax - 5.0) * f64::from(j) / 16.0,
+                ));
+            }
+        }
+        let mut best = (usize::MAX, places[0]);
+        for (px, py) in places {
+            let n = pts
+                .iter()
+                .filter(|(u, v)| {
+                    (px - 6.0..=px + w + 6.0).contains(u) && (py - 6.0..=py + h + 6.0).contains(v)
+                })
+                .count();
+            if n < best.0 {
+                best = (n, (px, py));
+            }
+        }
+        SeriesLabelPosition::Coordinate(best.1.0.round() as i32, best.1.1.round() as i32)
     }
 
     /// Adds a series drawn in colour `c`.
@@ -299,7 +364,8 @@ impl Figure {
     where
         DB::ErrorType: 'static,
     {
-        let [(x0, x1), (y0, y1)] = self.ranges()?;
+        let ranges = self.ranges()?;
+        let [(x0, x1), (y0, y1)] = ranges;
         root.fill(&WHITE).map_err(|e| self.err(e))?;
         let mut chart = ChartBuilder::on(root)
             .caption(&self.title, ("sans-serif", 22))
@@ -309,6 +375,7 @@ impl Figure {
             .y_label_area_size(72)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(|e| self.err(e))?;
+        let plot_px = chart.plotting_area().dim_in_pixel();
         chart
             .configure_mesh()
             .x_desc(self.x.text())
@@ -383,7 +450,7 @@ impl Figure {
                 .background_style(WHITE.mix(0.85))
                 .border_style(RGBColor(180, 180, 180))
                 .label_font(("sans-serif", 14))
-                .position(SeriesLabelPosition::UpperRight)
+                .position(self.legend_position(ranges, plot_px))
                 .draw()
                 .map_err(|e| self.err(e))?;
         }

@@ -331,7 +331,8 @@ impl ParetoStudyOutcome {
 
     /// The scatter plot of objectives `a` and `b`: every evaluated feasible design, the
     /// infeasible ones near them (within half the feasible designs' span around them, so a few
-    /// far-off failures do not squeeze the front into a corner), and the front highlighted.
+    /// far-off failures do not squeeze the front into a corner; all of them when the feasible
+    /// designs span nothing), and the front highlighted; the legend where it hides fewest points.
     pub fn scatter(&self, a: usize, b: usize) -> Figure {
         let (oa, ob) = (&self.objectives[a], &self.objectives[b]);
         let finite = |r: &&Archived| r.f[a].is_finite() && r.f[b].is_finite();
@@ -344,7 +345,9 @@ impl ParetoStudyOutcome {
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), r| {
                     (l.min(r.f[k]), h.max(r.f[k]))
                 });
-            if lo > hi {
+            // No feasible design, or all at one value (a single feasible design): every
+            // infeasible one is shown, so the plot says where the constraints cut.
+            if lo >= hi {
                 return (f64::NEG_INFINITY, f64::INFINITY);
             }
             let span = (hi - lo).max(1e-9 * hi.abs().max(1e-300));
@@ -379,9 +382,18 @@ impl ParetoStudyOutcome {
         );
         if !ix.is_empty() {
             fig = fig.with_series_in(
-                Series::line("evaluated, infeasible (near the feasible)", ix, iy)
-                    .with_style(Style::Points),
-                (230, 159, 0),
+                Series::line(
+                    if wa.0.is_finite() && wb.0.is_finite() {
+                        "evaluated, infeasible (near the feasible)"
+                    } else {
+                        "evaluated, infeasible"
+                    },
+                    ix,
+                    iy,
+                )
+                .with_style(Style::Points),
+                // Pale, so the front (vermilion) stands out also on top of many of them.
+                (240, 210, 160),
             );
         }
         if !fx.is_empty() {
@@ -390,7 +402,7 @@ impl ParetoStudyOutcome {
                 (170, 170, 170),
             );
         }
-        fig.with_series_in(
+        fig.with_legend_where_empty().with_series_in(
             Series::line(
                 if self.objectives.len() > 2 {
                     "Pareto front (all objectives), projected"
