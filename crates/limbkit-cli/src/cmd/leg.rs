@@ -353,11 +353,11 @@ fn pareto(a: &ParetoArgs, quiet: bool) -> Result<(), CliError> {
                 .map(|o| format!("{} ({})", o.label, o.unit))
                 .collect();
             outln!(
-                "leg pareto: {} designs on the front of {}; {} evaluations ({} designs, {} feasible), status {}",
+                "leg pareto: {} ({} designs on the front of {}; {} evaluations, {} of them feasible, repeats counted; status {})",
+                src.name,
                 out.front.len(),
                 objectives.join(", "),
                 out.evaluations,
-                out.evaluated,
                 out.feasible,
                 out.status.as_str()
             );
