@@ -7,8 +7,11 @@
 //!   infeasible (a feasible point beats every infeasible one; of two infeasible points the
 //!   smaller violation wins); when both are feasible, when a is no worse in every objective and
 //!   better in at least one.
-//! * Fast non-dominated sort: each point's count of dominators and list of dominated points,
-//!   peeled front by front (O(M N²)); rank 0 is the first front.
+//! * Non-dominated sort: the fronts of Deb's fast non-dominated sort (each point's count of
+//!   dominators and list of dominated points, peeled front by front, O(M N²)), computed by the
+//!   efficient non-dominated sort with sequential search (ENS-SS, Zhang et al. 2015) on the
+//!   feasible points and by violation on the others; rank 0 is the first front. Deb's pairwise
+//!   sort is kept in the tests as the oracle.
 //! * Crowding distance (`limbkit.nsga2.crowding`): within one front, for each objective j with
 //!   the front sorted by f_j, the boundary points get +∞ and an interior point i adds
 //!   (f_j(next) − f_j(prev)) / (f_j,max − f_j,min) (nothing when the range is 0). Exact
@@ -49,8 +52,6 @@ pub fn non_dominated(points: &[Vec<f64>]) -> Vec<usize> {
 /// Reusable buffers of the sort (no allocation once warmed up).
 #[derive(Debug, Default)]
 pub(crate) struct Sorter {
-    dominated: Vec<Vec<usize>>,
-    count: Vec<usize>,
     /// Rank of each point (0 = first front).
     pub rank: Vec<usize>,
     /// The fronts, each in increasing index order; only the first `n_fronts` are valid.
@@ -64,63 +65,75 @@ pub(crate) struct Sorter {
 
 impl Sorter {
     /// Sorts the `n` points with objectives `f` (n × m, row-major) and violations `cv`.
+    ///
+    /// The fronts are those of Deb's O(M N²) fast non-dominated sort under constrained
+    /// domination, found faster: the feasible points by the efficient non-dominated sort with
+    /// sequential search (ENS-SS; Zhang, Tian, Cheng & Jin 2015, IEEE Trans. Evol. Comput.
+    /// 19(2)): in lexicographic order of their objectives (a point can only be dominated by one
+    /// before it), each point joins the first front none of whose points dominates it (with
+    /// two objectives the front's last point decides: its f_2 is the front's smallest); the
+    /// infeasible points after them, one front per distinct violation in increasing order.
+    /// Each front is then listed in increasing index order, so the result is the same as the
+    /// pairwise sort's (tested).
     pub(crate) fn sort(&mut self, f: &[f64], m: usize, cv: &[f64], n: usize) {
-        self.dominated
-            .resize_with(n.max(self.dominated.len()), Vec::new);
-        self.count.clear();
-        self.count.resize(n, 0);
         self.rank.clear();
         self.rank.resize(n, usize::MAX);
-        for d in &mut self.dominated[..n] {
-            d.clear();
-        }
-        for p in 0..n {
-            let fp = &f[p * m..(p + 1) * m];
-            for q in (p + 1)..n {
-                let fq = &f[q * m..(q + 1) * m];
-                if constrained_dominates(fp, cv[p], fq, cv[q]) {
-                    self.dominated[p].push(q);
-                    self.count[q] += 1;
-                } else if constrained_dominates(fq, cv[q], fp, cv[p]) {
-                    self.dominated[q].push(p);
-                    self.count[p] += 1;
-                }
-            }
-        }
         self.n_fronts = 0;
-        let next = |s: &mut Self| {
-            if s.fronts.len() <= s.n_fronts {
-                s.fronts.push(Vec::new());
-            }
-            s.fronts[s.n_fronts].clear();
-            s.n_fronts += 1;
-        };
-        next(self);
-        for p in 0..n {
-            if self.count[p] == 0 {
-                self.rank[p] = 0;
-                self.fronts[0].push(p);
-            }
-        }
-        loop {
-            let k = self.n_fronts - 1;
-            if self.fronts[k].is_empty() {
-                self.n_fronts -= 1;
-                break;
-            }
-            next(self);
-            let (done, rest) = self.fronts.split_at_mut(k + 1);
-            let nxt = &mut rest[0];
-            for &p in &done[k] {
-                for &q in &self.dominated[p] {
-                    self.count[q] -= 1;
-                    if self.count[q] == 0 {
-                        self.rank[q] = k + 1;
-                        nxt.push(q);
-                    }
+        let mut order = std::mem::take(&mut self.order);
+        order.clear();
+        order.extend((0..n).filter(|&i| !(cv[i] > 0.0)));
+        let row = |i: usize| &f[i * m..(i + 1) * m];
+        order.sort_by(|&a, &b| {
+            row(a)
+                .iter()
+                .zip(row(b))
+                .map(|(x, y)| x.total_cmp(y))
+                .find(|o| o.is_ne())
+                .unwrap_or(std::cmp::Ordering::Equal)
+                .then(a.cmp(&b))
+        });
+        for &p in &order {
+            let fp = row(p);
+            let mut k = 0;
+            while k < self.n_fronts {
+                let front = &self.fronts[k];
+                let dominated = if m == 2 {
+                    front
+                        .last()
+                        .is_some_and(|&q| constrained_dominates(row(q), 0.0, fp, 0.0))
+                } else {
+                    front
+                        .iter()
+                        .rev()
+                        .any(|&q| constrained_dominates(row(q), 0.0, fp, 0.0))
+                };
+                if !dominated {
+                    break;
                 }
+                k += 1;
             }
-            nxt.sort_unstable();
+            if k == self.n_fronts {
+                self.open_front();
+            }
+            self.fronts[k].push(p);
+            self.rank[p] = k;
+        }
+        order.clear();
+        order.extend((0..n).filter(|&i| cv[i] > 0.0));
+        order.sort_by(|&a, &b| cv[a].total_cmp(&cv[b]).then(a.cmp(&b)));
+        let mut last = None;
+        for &p in &order {
+            if last != Some(cv[p]) {
+                self.open_front();
+                last = Some(cv[p]);
+            }
+            let k = self.n_fronts - 1;
+            self.fronts[k].push(p);
+            self.rank[p] = k;
+        }
+        self.order = order;
+        for front in &mut self.fronts[..self.n_fronts] {
+            front.sort_unstable();
         }
         self.crowding.clear();
         self.crowding.resize(n, 0.0);
@@ -129,6 +142,15 @@ impl Sorter {
             self.crowd(&front, f, m);
             self.fronts[k] = front;
         }
+    }
+
+    /// Starts an empty front (reusing its buffer).
+    fn open_front(&mut self) {
+        if self.fronts.len() <= self.n_fronts {
+            self.fronts.push(Vec::new());
+        }
+        self.fronts[self.n_fronts].clear();
+        self.n_fronts += 1;
     }
 
     /// Crowding distances of one front into `self.crowding` (`limbkit.nsga2.crowding`).
@@ -220,5 +242,65 @@ mod tests {
             ]),
             vec![0, 1, 2]
         );
+    }
+
+    /// Deb's fast non-dominated sort, pairwise (the oracle): the fronts, each in index order.
+    fn pairwise_fronts(f: &[f64], m: usize, cv: &[f64], n: usize) -> Vec<Vec<usize>> {
+        let row = |i: usize| &f[i * m..(i + 1) * m];
+        let mut count = vec![0usize; n];
+        let mut dominated = vec![Vec::new(); n];
+        for p in 0..n {
+            for q in 0..n {
+                if constrained_dominates(row(p), cv[p], row(q), cv[q]) {
+                    dominated[p].push(q);
+                    count[q] += 1;
+                }
+            }
+        }
+        let mut fronts = Vec::new();
+        let mut cur: Vec<usize> = (0..n).filter(|&p| count[p] == 0).collect();
+        while !cur.is_empty() {
+            let mut next = Vec::new();
+            for &p in &cur {
+                for &q in &dominated[p] {
+                    count[q] -= 1;
+                    if count[q] == 0 {
+                        next.push(q);
+                    }
+                }
+            }
+            next.sort_unstable();
+            fronts.push(cur);
+            cur = next;
+        }
+        fronts
+    }
+
+    #[test]
+    fn sequential_search_gives_the_pairwise_fronts() {
+        use rand_chacha::ChaCha8Rng;
+        use rand_chacha::rand_core::{Rng, SeedableRng};
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut s = Sorter::default();
+        for trial in 0..300 {
+            let m = 2 + trial % 3;
+            let n = 1 + (rng.next_u32() % 60) as usize;
+            // Coarse values (many ties and duplicates), a third of the points infeasible with
+            // few distinct violations.
+            let f: Vec<f64> = (0..n * m).map(|_| f64::from(rng.next_u32() % 7)).collect();
+            let cv: Vec<f64> = (0..n)
+                .map(|_| match rng.next_u32() % 6 {
+                    0 => 0.5,
+                    1 => f64::from(1 + rng.next_u32() % 3),
+                    _ => 0.0,
+                })
+                .collect();
+            s.sort(&f, m, &cv, n);
+            let want = pairwise_fronts(&f, m, &cv, n);
+            assert_eq!(&s.fronts[..s.n_fronts], &want[..], "trial {trial}");
+            for (k, front) in want.iter().enumerate() {
+                assert!(front.iter().all(|&p| s.rank[p] == k));
+            }
+        }
     }
 }
