@@ -81,7 +81,8 @@ impl Sorter {
         self.n_fronts = 0;
         let mut order = std::mem::take(&mut self.order);
         order.clear();
-        order.extend((0..n).filter(|&i| !(cv[i] > 0.0)));
+        // As `constrained_dominates`: a violation that is not > 0 (0, or NaN) is feasible.
+        order.extend((0..n).filter(|&i| cv[i] <= 0.0 || cv[i].is_nan()));
         let row = |i: usize| &f[i * m..(i + 1) * m];
         order.sort_by(|&a, &b| {
             row(a)
