@@ -54,12 +54,13 @@ fn untimed(mut v: Value) -> Value {
 
 #[test]
 fn every_default_study_gives_the_cli_document() {
-    let cases: [(Command, &[&str]); 7] = [
+    let cases: [(Command, &[&str]); 8] = [
         (Command::Battery, &["battery"]),
         (Command::CycloidDesign, &["cycloid", "design"]),
         (Command::FourbarAnalyze, &["fourbar", "analyze"]),
         (Command::LegSimulate, &["leg", "simulate"]),
         (Command::LegOptimize, &["leg", "optimize"]),
+        (Command::LegPareto, &["leg", "pareto"]),
         (Command::KneeStudy, &["knee", "study"]),
         (Command::KneePareto, &["knee", "pareto"]),
     ];

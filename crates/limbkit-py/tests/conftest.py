@@ -51,10 +51,14 @@ def cli():
 
 
 def untimed(doc):
-    """`doc` without its wall-clock fields (`time_per_run_ms`, `total_time_ms`, …): the only
+    """`doc` without its wall-clock fields (`time_per_run_ms`, `total_time_ms`, `elapsed_ms`, …): the only
     values two runs of the same study may differ in."""
     if isinstance(doc, dict):
-        return {k: untimed(v) for k, v in doc.items() if not (k.endswith("_ms") and "time" in k)}
+        return {
+            k: untimed(v)
+            for k, v in doc.items()
+            if not (k.endswith("_ms") and ("time" in k or "elapsed" in k))
+        }
     if isinstance(doc, list):
         return [untimed(v) for v in doc]
     return doc

@@ -18,6 +18,7 @@ CLI = {
     "leg_optimize": ["leg", "optimize"],
     "cycloid": ["cycloid", "design"],
     "fourbar_synthesize": ["fourbar", "synthesize"],
+    "leg_pareto": ["leg", "pareto"],
 }
 
 
@@ -35,6 +36,25 @@ def test_leg_optimize_equals_cli(tmp_path, cli):
     (tmp_path / "leg.toml").write_text(text)
     doc = cli("leg", "optimize", tmp_path / "leg.toml", "--format", "json")
     assert untimed(study.run("leg_optimize", study=text)) == untimed(doc)
+
+
+def test_knee_pareto_equals_cli_and_its_front_reruns(tmp_path, cli):
+    # the default study with a small budget: 2 geometry runs, NSGA-II 12 x 8, one belt ratio
+    text = study.default_study("knee_pareto")
+    for old, new in [
+        ("repeats = 10", "repeats = 2"),
+        ("population = 40", "population = 12"),
+        ("generations = 100             # 40 x (1 + 100) = 4040 designs", "generations = 8 #"),
+        ("belt_ratios = [4, 6, 8, 10, 12]", "belt_ratios = [12]"),
+    ]:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    (tmp_path / "knee.toml").write_text(text)
+    doc = cli("knee", "pareto", tmp_path / "knee.toml", "--format", "json")
+    ours = study.run("knee_pareto", study=text)
+    assert untimed(ours) == untimed(doc)
+    assert ours["front"] and ours["objectives"][0]["key"] == "energy"
+    assert all(0 < p["objectives"][1] <= 1 for p in ours["front"])
 
 
 def test_study_file_as_text_and_dict_equals_cli(tmp_path, cli):

@@ -37,6 +37,7 @@ pub fn api_path(cmd: Command) -> Option<&'static str> {
         Command::KneePareto => "/api/v1/knee/pareto",
         Command::LegSimulate => "/api/v1/leg/simulate",
         Command::LegOptimize => "/api/v1/leg/optimize",
+        Command::LegPareto => "/api/v1/leg/pareto",
         Command::Battery => "/api/v1/battery",
         _ => return None,
     })
@@ -46,7 +47,11 @@ pub fn api_path(cmd: Command) -> Option<&'static str> {
 pub fn is_heavy(cmd: Command) -> bool {
     matches!(
         cmd,
-        Command::KneeStudy | Command::KneePareto | Command::LegSimulate | Command::LegOptimize
+        Command::KneeStudy
+            | Command::KneePareto
+            | Command::LegSimulate
+            | Command::LegOptimize
+            | Command::LegPareto
     )
 }
 

@@ -18,6 +18,7 @@ NAMES = (
     "knee_pareto",
     "leg_simulate",
     "leg_optimize",
+    "leg_pareto",
     "battery",
     "cycloid",
     "cycloid_design",
@@ -45,8 +46,9 @@ def _files(files: Files) -> Dict[str, bytes]:
 
 
 def run(name: str, study: Study = None, files: Files = None) -> Dict[str, Any]:
-    """Run study ``name`` ("knee", "knee_pareto", "leg_simulate", "leg_optimize", "battery", "cycloid",
-    "fourbar_synthesize"; also "fourbar_analyze") on ``study`` and return the document of
+    """Run study ``name`` ("knee", "knee_pareto", "leg_simulate", "leg_optimize", "leg_pareto",
+    "battery", "cycloid", "fourbar_synthesize"; also "fourbar_analyze") on ``study`` and return
+    the document of
     ``limbkit <command> --format json`` for the same input (a dict; numbers carry their unit
     in their key: ``torque_nm``, ``angle_deg``).
 

@@ -56,13 +56,15 @@ pub enum Command {
     LegSimulate,
     /// `limbkit leg optimize` (study file; the study's `[optimize] space`).
     LegOptimize,
+    /// `limbkit leg pareto` (study file with its `[pareto]`).
+    LegPareto,
     /// `limbkit battery` (study file).
     Battery,
 }
 
 impl Command {
     /// Every command.
-    pub const ALL: [Command; 8] = [
+    pub const ALL: [Command; 9] = [
         Command::FourbarAnalyze,
         Command::FourbarSynthesize,
         Command::CycloidDesign,
@@ -70,11 +72,12 @@ impl Command {
         Command::KneePareto,
         Command::LegSimulate,
         Command::LegOptimize,
+        Command::LegPareto,
         Command::Battery,
     ];
 
     /// The command's name: `fourbar_analyze`, `fourbar_synthesize`, `cycloid_design`, `knee`,
-    /// `knee_pareto`, `leg_simulate`, `leg_optimize`, `battery`.
+    /// `knee_pareto`, `leg_simulate`, `leg_optimize`, `leg_pareto`, `battery`.
     pub fn name(self) -> &'static str {
         match self {
             Command::FourbarAnalyze => "fourbar_analyze",
@@ -84,6 +87,7 @@ impl Command {
             Command::KneePareto => "knee_pareto",
             Command::LegSimulate => "leg_simulate",
             Command::LegOptimize => "leg_optimize",
+            Command::LegPareto => "leg_pareto",
             Command::Battery => "battery",
         }
     }
@@ -97,7 +101,9 @@ impl Command {
             Command::FourbarSynthesize => Some(fourbar::DEFAULT_STUDY),
             Command::CycloidDesign => Some(cycloid::DEFAULT_STUDY),
             Command::KneeStudy | Command::KneePareto => Some(knee::DEFAULT_STUDY),
-            Command::LegSimulate | Command::LegOptimize => Some(leg::DEFAULT_STUDY),
+            Command::LegSimulate | Command::LegOptimize | Command::LegPareto => {
+                Some(leg::DEFAULT_STUDY)
+            }
             Command::Battery => Some(battery::DEFAULT_STUDY),
         }
     }
@@ -108,7 +114,7 @@ impl Command {
             Command::FourbarAnalyze | Command::FourbarSynthesize => "fourbar",
             Command::CycloidDesign => "cycloid",
             Command::KneeStudy | Command::KneePareto => "knee",
-            Command::LegSimulate | Command::LegOptimize => "leg",
+            Command::LegSimulate | Command::LegOptimize | Command::LegPareto => "leg",
             Command::Battery => "battery",
         }
     }
@@ -377,7 +383,7 @@ fn run_study(
         Command::KneeStudy | Command::KneePareto => {
             knee_study(cmd, src, files, control, want_files)
         }
-        Command::LegSimulate | Command::LegOptimize => {
+        Command::LegSimulate | Command::LegOptimize | Command::LegPareto => {
             leg_study(cmd, src, files, control, want_files)
         }
         Command::FourbarAnalyze | Command::CycloidDesign => {
@@ -440,7 +446,7 @@ fn knee_study(
     finish(&out, want_files, || out.outputs(src, false))
 }
 
-/// `limbkit leg simulate|optimize` with the study's model and tables from `files`.
+/// `limbkit leg simulate|optimize|pareto` with the study's model and tables from `files`.
 fn leg_study(
     cmd: Command,
     src: &StudySource,
@@ -461,6 +467,10 @@ fn leg_study(
         let design = case.design_with(None)?;
         let sim = case.simulate(&design, case.mode, want_files)?;
         return finish(&sim, want_files, || sim.outputs(&case, src));
+    }
+    if cmd == Command::LegPareto {
+        let out = case.pareto(src, control)?;
+        return finish(&out, want_files, || leg::pareto_outputs(&out, src));
     }
     if case.optimize.space == DesignSpace::Drive {
         let out = case.optimize_drive(control)?;
