@@ -61,18 +61,16 @@ impl std::fmt::Debug for LegProblem<'_> {
 pub struct DesignValues {
     /// The design.
     pub design: Design,
-    /// Link masses (kg).
-    pub masses_kg: [f64; 3],
-    /// Energy per cycle (J), `None` if the simulation diverged.
-    pub energy_j: Option<f64>,
-    /// Constraint values `g_k` (≤ 0 satisfied).
-    pub g: [f64; 6],
-    /// Largest rigid-body torque per joint (N·m).
-    pub max_torque_nm: [f64; 3],
-    /// Largest end-point deflection, any axis (m).
-    pub max_deflection_m: f64,
-    /// Some joint was evaluated by the stepped engine.
-    pub stepped: bool,
+    /// Its figures (masses, energy, constraints, torques, deflection), also readable as
+    /// fields of the design values themselves (`values.energy_j`).
+    pub figures: Figures,
+}
+
+impl std::ops::Deref for DesignValues {
+    type Target = Figures;
+    fn deref(&self) -> &Figures {
+        &self.figures
+    }
 }
 
 impl DesignValues {
@@ -267,15 +265,9 @@ impl<'a> LegProblem<'a> {
     /// # Errors
     /// [`Error::Actuator`] only for an internal mismatch (tested not to happen).
     pub fn values(&self, x: &[f64]) -> Result<DesignValues, Error> {
-        let f = self.figures(x)?;
         Ok(DesignValues {
             design: self.design_at(x),
-            masses_kg: f.masses_kg,
-            energy_j: f.energy_j,
-            g: f.g,
-            max_torque_nm: f.max_torque_nm,
-            max_deflection_m: f.max_deflection_m,
-            stepped: f.stepped,
+            figures: self.figures(x)?,
         })
     }
 
