@@ -186,6 +186,20 @@ pub(crate) fn finish_stdout() -> Result<(), CliError> {
 }
 
 /// Prints a library table on stdout, wrapped to the terminal.
+/// A study's Pareto front (`knee pareto`, `leg pareto`): the front table, the hypervolume and
+/// the notes.
+pub(crate) fn print_front(out: &limbkit::study::pareto::ParetoStudyOutcome) {
+    print_table(&out.front_table(Some(5)));
+    outln!(
+        "hypervolume {} (normalised to the front's ideal and nadir, reference {})",
+        limbkit::report::fmt_num(out.hypervolume, 4),
+        limbkit::study::pareto::front::REFERENCE
+    );
+    for n in &out.notes {
+        outln!("- {n}");
+    }
+}
+
 pub(crate) fn print_table(t: &limbkit::report::Table) {
     let mut ct = comfy_table::Table::new();
     ct.load_preset(comfy_table::presets::UTF8_FULL_CONDENSED)

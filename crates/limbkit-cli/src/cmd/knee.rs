@@ -10,8 +10,8 @@ use limbkit::study::knee;
 use limbkit::units::{Dimension, Time};
 
 use crate::cli::common::{
-    Bar, CliError, Format, OutputArgs, cancel_flag, print_table, quantity_flag, read_input,
-    relative_to_study, study_source,
+    Bar, CliError, Format, OutputArgs, cancel_flag, print_front, print_table, quantity_flag,
+    read_input, relative_to_study, study_source,
 };
 
 /// Arguments of `limbkit knee`.
@@ -167,15 +167,7 @@ fn pareto(args: &ParetoArgs, quiet: bool) -> Result<(), CliError> {
                 out.evaluated,
                 out.feasible
             );
-            print_table(&out.front_table(Some(5)));
-            outln!(
-                "hypervolume {} (normalised to the front's ideal and nadir, reference {})",
-                limbkit::report::fmt_num(out.hypervolume, 4),
-                limbkit::study::pareto::front::REFERENCE
-            );
-            for n in &out.notes {
-                outln!("- {n}");
-            }
+            print_front(&out);
         }
     }
     Ok(())

@@ -11,8 +11,8 @@ use limbkit::optimize::Control;
 use limbkit::study::leg::{self, DesignSpace, InfillPair, LegCase, LegStudy};
 
 use crate::cli::common::{
-    Bar, CliError, Format, OutputArgs, cancel_flag, print_table, read_text, relative_to_study,
-    study_source,
+    Bar, CliError, Format, OutputArgs, cancel_flag, print_front, print_table, read_text,
+    relative_to_study, study_source,
 };
 
 /// Arguments of `limbkit leg`.
@@ -361,15 +361,7 @@ fn pareto(a: &ParetoArgs, quiet: bool) -> Result<(), CliError> {
                 out.feasible,
                 out.status.as_str()
             );
-            print_table(&out.front_table(Some(5)));
-            outln!(
-                "hypervolume {} (normalised to the front's ideal and nadir, reference {})",
-                limbkit::report::fmt_num(out.hypervolume, 4),
-                limbkit::study::pareto::front::REFERENCE
-            );
-            for n in &out.notes {
-                outln!("- {n}");
-            }
+            print_front(&out);
         }
     }
     if !quiet && a.output.format == Format::Table {
